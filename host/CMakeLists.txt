@@ -2,3 +2,4 @@
 add_subdirectory(tools)
 add_subdirectory(cli)
 add_subdirectory(viz)
+haptos_add_present_subdirectories(telemetry)

@@ -1,5 +1,6 @@
 add_subdirectory(shared)
 add_subdirectory(firmware)
+haptos_add_present_subdirectories(boards)
 if(HAPTOS_PLATFORM STREQUAL "host")
   add_subdirectory(sim)
   add_subdirectory(host)

@@ -146,3 +146,13 @@ function(haptos_cortex_m4f_compile_test name)
     LABELS unit cross
     PASS_REGEX "${name}: Cortex-M4F ok")
 endfunction()
+
+# add_subdirectory for each listed folder that has a CMakeLists.txt (folders that grow in
+# parallel work appear one by one).
+function(haptos_add_present_subdirectories)
+  foreach(dir IN LISTS ARGN)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+      add_subdirectory(${dir})
+    endif()
+  endforeach()
+endfunction()

@@ -1,1 +1,2 @@
 add_subdirectory(viz)
+haptos_add_present_subdirectories(telemetry)
