@@ -11,7 +11,7 @@
 
 #include "haptos/fx/mat.hpp"
 #include "haptos/fx/rotation.hpp"
-#include "haptos/robot/detail/exact_sum.hpp"
+#include "haptos/fx/accum.hpp"
 #include "haptos/robot/detail/linalg.hpp"
 #include "joint_frame.hpp"
 #include "spatial.hpp"
@@ -37,17 +37,17 @@ Inertia3 joint_rotate_inertia(AX ax, const fx::SinCos& sc, const Inertia3& I) {
   const QInertia I_aa = I(ax.a, ax.a);
   const QInertia I_bb = I(ax.b, ax.b);
   const QInertia I_ab = I(ax.a, ax.b);
-  detail::ExactSum<kInertiaTimesRot> aa;
+  fx::Accum<kInertiaTimesRot> aa;
   aa.add_product(cc, I_aa);
   aa.sub_product(cs, I_ab);
   aa.sub_product(cs, I_ab);
   aa.add_product(ss, I_bb);
-  detail::ExactSum<kInertiaTimesRot> bb;
+  fx::Accum<kInertiaTimesRot> bb;
   bb.add_product(ss, I_aa);
   bb.add_product(cs, I_ab);
   bb.add_product(cs, I_ab);
   bb.add_product(cc, I_bb);
-  detail::ExactSum<kInertiaTimesRot> ab;
+  fx::Accum<kInertiaTimesRot> ab;
   ab.add_product(cs, I_aa);
   ab.sub_product(cs, I_bb);
   ab.add_product(cc, I_ab);
@@ -58,9 +58,9 @@ Inertia3 joint_rotate_inertia(AX ax, const fx::SinCos& sc, const Inertia3& I) {
     out(ax.k, c) = row_k[c];
     out(c, ax.k) = row_k[c];
   }
-  out(ax.a, ax.a) = aa.round<QInertia>();
-  out(ax.b, ax.b) = bb.round<QInertia>();
-  out(ax.a, ax.b) = ab.round<QInertia>();
+  out(ax.a, ax.a) = fx::round<QInertia>(aa);
+  out(ax.b, ax.b) = fx::round<QInertia>(bb);
+  out(ax.a, ax.b) = fx::round<QInertia>(ab);
   out(ax.b, ax.a) = out(ax.a, ax.b);
   return out;
 }
@@ -97,7 +97,7 @@ BodyInertia inertia_in_parent(AX ax, const JointModel& joint, const fx::SinCos& 
       frame_rotate_inertia(joint, joint_rotate_inertia(ax, sc, b.I_origin_kg_m2));
   for (std::size_t r = 0; r < kDims; ++r) {
     for (std::size_t col = r; col < kDims; ++col) {
-      detail::ExactSum<kMomentTimesPos> acc;
+      fx::Accum<kMomentTimesPos> acc;
       acc.add(I_rot(r, col));
       if (r == col) {
         for (std::size_t k = 0; k < kDims; ++k) {
@@ -107,7 +107,7 @@ BodyInertia inertia_in_parent(AX ax, const JointModel& joint, const fx::SinCos& 
       }
       acc.sub_product(out.h_kg_m[r], p[col]);
       acc.sub_product(c[col], p[r]);
-      out.I_origin_kg_m2(r, col) = acc.round<QInertia>();
+      out.I_origin_kg_m2(r, col) = fx::round<QInertia>(acc);
       out.I_origin_kg_m2(col, r) = out.I_origin_kg_m2(r, col);
     }
   }

@@ -7,7 +7,7 @@
 #include <cstddef>
 
 #include "haptos/fx/trig.hpp"
-#include "haptos/robot/detail/exact_sum.hpp"
+#include "haptos/fx/accum.hpp"
 #include "haptos/robot/detail/linalg.hpp"
 #include "joint_frame.hpp"
 
@@ -21,14 +21,14 @@ template <typename AX>
 fx::Rot3 turn_columns(AX ax, const fx::Rot3& R, const fx::SinCos& sc) {
   fx::Rot3 out = R;
   for (std::size_t r = 0; r < detail::kDims; ++r) {
-    detail::ExactSum<kQ60> col_a;
+    fx::Accum<kQ60> col_a;
     col_a.add_product(R(r, ax.a), sc.cos);
     col_a.add_product(R(r, ax.b), sc.sin);
-    detail::ExactSum<kQ60> col_b;
+    fx::Accum<kQ60> col_b;
     col_b.add_product(R(r, ax.b), sc.cos);
     col_b.sub_product(R(r, ax.a), sc.sin);
-    out(r, ax.a) = col_a.round<fx::Q30>();
-    out(r, ax.b) = col_b.round<fx::Q30>();
+    out(r, ax.a) = fx::round<fx::Q30>(col_a);
+    out(r, ax.b) = fx::round<fx::Q30>(col_b);
   }
   return out;
 }
@@ -88,10 +88,10 @@ void joint_transforms(const RobotModel& model, RobotData& data) {
     } else {
       data.joint_sincos[i] = fx::SinCos{fx::Q30{}, fx::Q30::one()};
       for (std::size_t r = 0; r < detail::kDims; ++r) {
-        detail::ExactSum<detail::kRotBits + QPos::kFracBits> acc;
+        fx::Accum<detail::kRotBits + QPos::kFracBits> acc;
         acc.add(joint.T_parent_joint.p_m[r]);
         acc.add_product(joint.T_parent_joint.R(r, detail::axis_coordinate(joint)), q_axis);
-        T.p_m[r] = acc.round<QPos>();
+        T.p_m[r] = fx::round<QPos>(acc);
       }
     }
   }

@@ -11,7 +11,7 @@
 #include "haptos/fx/q.hpp"
 #include "haptos/fx/rotation.hpp"
 #include "haptos/fx/trig.hpp"
-#include "haptos/robot/detail/exact_sum.hpp"
+#include "haptos/fx/accum.hpp"
 #include "haptos/robot/detail/linalg.hpp"
 #include "haptos/robot/formats.hpp"
 #include "haptos/robot/robot_model.hpp"
@@ -107,16 +107,16 @@ template <int kF>
 template <typename AX, int kF>
 [[nodiscard]] constexpr Vec3<fx::Q<kF>> joint_rotate(AX ax, const fx::SinCos& sc,
                                                      const Vec3<fx::Q<kF>>& x) noexcept {
-  ExactSum<kRotBits + kF> a;
+  fx::Accum<kRotBits + kF> a;
   a.add_product(sc.cos, x[ax.a]);
   a.sub_product(sc.sin, x[ax.b]);
-  ExactSum<kRotBits + kF> b;
+  fx::Accum<kRotBits + kF> b;
   b.add_product(sc.sin, x[ax.a]);
   b.add_product(sc.cos, x[ax.b]);
   Vec3<fx::Q<kF>> y;
   y[ax.k] = x[ax.k];
-  y[ax.a] = a.template round<fx::Q<kF>>();
-  y[ax.b] = b.template round<fx::Q<kF>>();
+  y[ax.a] = fx::round<fx::Q<kF>>(a);
+  y[ax.b] = fx::round<fx::Q<kF>>(b);
   return y;
 }
 
@@ -124,7 +124,7 @@ template <typename AX, int kF>
 // of a motion vector moved into its link (rnea.cpp) join the rotated parent vector there.
 template <int kF>
 struct JointFrameSum {
-  std::array<ExactSum<kRotBits + kF>, kDims> acc{};
+  std::array<fx::Accum<kRotBits + kF>, kDims> acc{};
 
   template <typename AX>
   constexpr JointFrameSum(AX ax, const fx::SinCos& sc, const Vec3<fx::Q<kF>>& y) noexcept {
@@ -138,7 +138,7 @@ struct JointFrameSum {
   [[nodiscard]] constexpr Vec3<QOut> rounded() const noexcept {
     Vec3<QOut> out;
     for (std::size_t r = 0; r < kDims; ++r) {
-      out[r] = acc[r].template round<QOut>();
+      out[r] = fx::round<QOut>(acc[r]);
     }
     return out;
   }

@@ -11,7 +11,7 @@
 #include "haptos/fx/accum.hpp"
 #include "haptos/fx/q.hpp"
 #include "haptos/fx/vec.hpp"
-#include "haptos/robot/detail/exact_sum.hpp"
+#include "haptos/fx/accum.hpp"
 #include "joint_frame.hpp"
 #include "spatial.hpp"
 
@@ -30,7 +30,7 @@ static_assert(QLinkMass::kFracBits == QLinkInertia::kFracBits &&
               "the inertia products share one accumulator format");
 
 template <int kF>
-using Sums = std::array<detail::ExactSum<kF>, kDims>;
+using Sums = std::array<fx::Accum<kF>, kDims>;
 
 // acc += x x y, or acc -= x x y.
 template <int kF, int kFx, int kFy>
@@ -53,7 +53,7 @@ template <fx::QFormat QOut, int kF>
 [[nodiscard]] constexpr Vec3<QOut> rounded(const Sums<kF>& acc) noexcept {
   Vec3<QOut> out;
   for (std::size_t r = 0; r < kDims; ++r) {
-    out[r] = acc[r].template round<QOut>();
+    out[r] = fx::round<QOut>(acc[r]);
   }
   return out;
 }

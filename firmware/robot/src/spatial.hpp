@@ -1,6 +1,6 @@
 // Spatial (6D) algebra of the dynamics kernels in fixed point, after Featherstone, "Rigid Body
 // Dynamics Algorithms" (2008), ch. 2: motion and force vectors [angular; linear] in a link's own
-// frame. Each output coordinate is one rounding of an exact sum (ExactSum); a sum of products
+// frame. Each output coordinate is one rounding of an exact sum (fx::Accum); a sum of products
 // in different formats is rounded once per part.
 #pragma once
 
@@ -27,11 +27,11 @@ template <int kF>
   for (std::size_t r = 0; r < kDims; ++r) {
     const std::size_t s = (r + 1U) % kDims;
     const std::size_t t = (r + 2U) % kDims;
-    ExactSum<QPos::kFracBits + kF> acc;
+    fx::Accum<QPos::kFracBits + kF> acc;
     acc.add(lin[r]);
     acc.sub_product(p[s], ang[t]);
     acc.add_product(p[t], ang[s]);
-    out[r] = acc.template round<fx::Q<kF>>();
+    out[r] = fx::round<fx::Q<kF>>(acc);
   }
   return out;
 }

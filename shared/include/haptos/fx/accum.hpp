@@ -21,15 +21,12 @@ struct Accum {
   std::int64_t lo = 0;     // the sum modulo 2^64, two's complement
   std::int32_t wraps = 0;  // the true sum is lo + wraps * 2^64
 
+  // The carry comes from the add's overflow flag: one branch, never taken while the sum stays
+  // within int64 (every kernel's sums do), instead of two compares per add.
   constexpr void add_raw(std::int64_t v) noexcept {
-    const auto sum =
-        static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + static_cast<std::uint64_t>(v));
-    if (v > 0 && sum < lo) {
-      ++wraps;
-    } else if (v < 0 && sum > lo) {
-      --wraps;
+    if (__builtin_add_overflow(lo, v, &lo)) {
+      wraps += v > 0 ? 1 : -1;
     }
-    lo = sum;
   }
   constexpr void sub_raw(std::int64_t v) noexcept {
     // -v overflows only for INT64_MIN, which no product or shifted Q reaches (|v| <= 2^62).
@@ -99,9 +96,24 @@ template <int kFrac>
 }  // namespace detail
 
 // The accumulated sum in the format QOut: one rounding (to nearest, ties away), saturating.
+// A sum below 2^62 whose result fits takes the short path — floor((x + half) / 2^s) for x >= 0,
+// floor((x + half - 1) / 2^s) for x < 0, which is the same rule; everything else (a wrapped sum,
+// a result that saturates and raises kOverflow, a widening) goes through round_accum.
 template <QFormat QOut, int kFrac>
 [[nodiscard]] constexpr QOut round(const Accum<kFrac>& acc) noexcept {
-  return QOut::from_raw(detail::round_accum(acc, kFrac - QOut::kFracBits));
+  constexpr int kShift = kFrac - QOut::kFracBits;
+  if constexpr (kShift >= 1) {
+    constexpr std::int64_t kShortPathLimit = std::int64_t{1} << 62;
+    constexpr int kSignShift = 63;
+    if (acc.wraps == 0 && acc.lo > -kShortPathLimit && acc.lo < kShortPathLimit) {
+      constexpr std::int64_t kHalf = std::int64_t{1} << (kShift - 1);
+      const std::int64_t q = (acc.lo + kHalf + (acc.lo >> kSignShift)) >> kShift;
+      if (q >= detail::kRawMin && q <= detail::kRawMax) {
+        return QOut::from_raw(static_cast<std::int32_t>(q));
+      }
+    }
+  }
+  return QOut::from_raw(detail::round_accum(acc, kShift));
 }
 
 }  // namespace haptos::fx

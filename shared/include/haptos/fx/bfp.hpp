@@ -12,12 +12,96 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #include "haptos/fx/mat.hpp"
 #include "haptos/fx/q.hpp"
 #include "haptos/fx/vec.hpp"
 
+// The bodies of those loops inline into the kernel (as the loops they replace were) when
+// optimising for speed; a size-optimised MCU image keeps them as the compiler chooses.
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#define HAPTOS_FX_INLINE __attribute__((always_inline))
+#else
+#define HAPTOS_FX_INLINE
+#endif
+
+namespace haptos::fx {
+// A block size known at compile time (ldlt.hpp): the factor and the solve do the same arithmetic,
+// bit for bit, as for a run-time n, with every index a constant.
+template <std::size_t kN>
+using Dim = std::integral_constant<std::size_t, kN>;
+}  // namespace haptos::fx
+
 namespace haptos::fx::detail {
+
+// The loops of the solves over a block of n indices, in order. For a run-time n a plain loop; for
+// a Dim<k> one call per index with the index a constant, so that no array of the factorisation or
+// the substitutions needs an address and their entries stay in registers: the 3- and 6-joint
+// solves are bound by the latency of their dependent steps, to which every store and reload adds.
+template <typename Body>
+constexpr void for_each_index(std::size_t n, Body&& body) {
+  for (std::size_t i = 0; i < n; ++i) {
+    body(i);
+  }
+}
+template <typename Body, std::size_t... kI>
+HAPTOS_FX_INLINE constexpr void for_each_constant(Body& body, std::index_sequence<kI...> /*i*/) {
+  (body(Dim<kI>{}), ...);
+}
+template <std::size_t kN, typename Body>
+HAPTOS_FX_INLINE constexpr void for_each_index(Dim<kN> /*n*/, Body&& body) {
+  for_each_constant(body, std::make_index_sequence<kN>{});
+}
+
+// The same while body(i) returns true: false when one returned false (the later ones not called).
+template <typename Body>
+[[nodiscard]] constexpr bool for_each_index_while(std::size_t n, Body&& body) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!body(i)) {
+      return false;
+    }
+  }
+  return true;
+}
+template <typename Body, std::size_t... kI>
+[[nodiscard]] HAPTOS_FX_INLINE constexpr bool for_each_constant_while(
+    Body& body, std::index_sequence<kI...> /*i*/) {
+  return (body(Dim<kI>{}) && ...);
+}
+template <std::size_t kN, typename Body>
+[[nodiscard]] HAPTOS_FX_INLINE constexpr bool for_each_index_while(Dim<kN> /*n*/, Body&& body) {
+  return for_each_constant_while(body, std::make_index_sequence<kN>{});
+}
+
+// body(i) for i in [first, last) within a block of n: a loop from first for a run-time n; for a
+// Dim<k>, every index of the block tested against the bounds (which fold to constants there).
+template <typename Body>
+constexpr void for_each_index_in(std::size_t first, std::size_t last, std::size_t /*n*/,
+                                 Body&& body) {
+  for (std::size_t i = first; i < last; ++i) {
+    body(i);
+  }
+}
+template <std::size_t kN, typename Body>
+HAPTOS_FX_INLINE constexpr void for_each_index_in(std::size_t first, std::size_t last, Dim<kN> n,
+                                                  Body&& body) {
+  for_each_index(n, [&](std::size_t i) HAPTOS_FX_INLINE {
+    if (i >= first && i < last) {
+      body(i);
+    }
+  });
+}
+
+// n + 1 in the kind of n (the count of the indices up to and including n).
+[[nodiscard]] constexpr std::size_t count_through(std::size_t n) noexcept {
+  return n + 1U;
+}
+template <std::size_t kN>
+[[nodiscard]] constexpr Dim<kN + 1U> count_through(Dim<kN> /*n*/) noexcept {
+  return {};
+}
 
 inline constexpr int kBfpMantissaBits = 29;  // |m| <= 2^29: 11 products of 2^30 x 2^29 fit int64
 inline constexpr std::int64_t kBfpMantissaMax = std::int64_t{1} << kBfpMantissaBits;
@@ -36,27 +120,27 @@ struct Bfp {
 }
 
 // The vector c_i = v_i 2^-e_i (v in any Q format) as a normalised Bfp; false for the zero vector.
-template <std::size_t N, int kF>
+// Only the first n entries are read; the rest of `out` is zero.
+template <std::size_t N, int kF, typename Count = std::size_t>
 [[nodiscard]] constexpr bool to_bfp(const Vec<N, Q<kF>>& v, const std::array<int, N>& e,
-                                    Bfp<N>& out) noexcept {
+                                    Bfp<N>& out, Count n = N) noexcept {
   bool any_nonzero = false;
   int top = 0;  // the largest bit_width(v_i) - e_i
-  for (std::size_t i = 0; i < N; ++i) {
+  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
     const int bits = static_cast<int>(std::bit_width(magnitude(v.e[i].raw)));
     if (bits != 0 && (!any_nonzero || bits - e[i] > top)) {
       top = bits - e[i];
       any_nonzero = true;
     }
-  }
+  });
   out.exp2 = 0;
   out.m.fill(0);
   if (!any_nonzero) {
     return false;
   }
   const int shift = kBfpMantissaBits - top;
-  for (std::size_t i = 0; i < N; ++i) {
-    out.m[i] = scale_pow2_sat(v.e[i].raw, shift - e[i]);
-  }
+  for_each_index(
+      n, [&](auto i) HAPTOS_FX_INLINE { out.m[i] = scale_pow2_sat(v.e[i].raw, shift - e[i]); });
   // c_i = raw 2^-F 2^-e_i = m_i 2^-shift 2^-F = m_i 2^(exp2 - 30)
   out.exp2 = kQ30Bits - shift - kF;
   return true;
@@ -88,16 +172,16 @@ template <std::size_t N>
 
 // Stores q (a mantissa at v's exponent, possibly too large) as entry i, raising v's exponent and
 // shifting the entries already stored, [first, last), when it does not fit.
-template <std::size_t N>
+template <std::size_t N, typename Count = std::size_t>
 constexpr void bfp_store(Bfp<N>& v, std::size_t i, std::int64_t q, std::size_t first,
-                         std::size_t last) noexcept {
+                         std::size_t last, Count n = N) noexcept {
   const std::uint64_t mag = magnitude(q);
   int grow = 0;
   if (mag > static_cast<std::uint64_t>(kBfpMantissaMax)) {
     grow = static_cast<int>(std::bit_width(mag)) - kBfpMantissaBits;
-    for (std::size_t k = first; k < last; ++k) {
+    for_each_index_in(first, last, n, [&](std::size_t k) HAPTOS_FX_INLINE {
       v.m[k] = static_cast<std::int32_t>(round_shift(v.m[k], grow));
-    }
+    });
     v.exp2 += grow;
   }
   v.m[i] = static_cast<std::int32_t>(round_shift(q, grow));
@@ -113,47 +197,69 @@ constexpr void bfp_store(Bfp<N>& v, std::size_t i, std::int64_t q, std::size_t f
   return round_shift(std::int64_t{m} * (std::int64_t{1} << kQ30Bits), drop);
 }
 
-// Solves T u = r for lower-triangular T (Q30, entries of magnitude <= 1, row norms <= 1,
-// positive diagonal), dividing by T's diagonal. u starts at r's exponent.
+// round(acc / T_ii), the one division per row of the substitutions: exact by default; the LDLᵀ
+// solve multiplies by the reciprocals its factorization stored instead (ldlt.hpp).
 template <std::size_t N>
-[[nodiscard]] constexpr Bfp<N> forward_substitute(const Mat<N, N, Q30>& t, const Bfp<N>& r) noexcept {
+struct DivideByDiagonal {
+  const Mat<N, N, Q30>& t;
+  [[nodiscard]] constexpr std::int64_t operator()(std::int64_t acc, std::size_t i) const noexcept {
+    return div_round(acc, t(i, i).raw);
+  }
+};
+
+// Solves T u = r for lower-triangular T (Q30, entries of magnitude <= 1, row norms <= 1,
+// positive diagonal) on its leading n x n block, dividing by T's diagonal with `divide`. u starts
+// at r's exponent; its entries past n are zero.
+template <std::size_t N, typename Count, typename Divide>
+[[nodiscard]] constexpr Bfp<N> forward_substitute(const Mat<N, N, Q30>& t, const Bfp<N>& r, Count n,
+                                                  Divide divide) noexcept {
   Bfp<N> u;
   u.exp2 = r.exp2;
-  for (std::size_t i = 0; i < N; ++i) {
+  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
     // |Σ T_ij u_j| <= |T_i| |u| <= sqrt(11) 2^59: no wrap.
     std::int64_t acc = align_q60(r.m[i], r.exp2, u.exp2);
-    for (std::size_t j = 0; j < i; ++j) {
-      acc -= std::int64_t{t(i, j).raw} * u.m[j];
-    }
-    bfp_store(u, i, div_round(acc, t(i, i).raw), 0, i);
-  }
+    for_each_index(i, [&](auto j) HAPTOS_FX_INLINE { acc -= std::int64_t{t(i, j).raw} * u.m[j]; });
+    bfp_store(u, i, divide(acc, i), 0, i, n);
+  });
   return u;
 }
-
-// Solves Tᵀ x = r for the same T, from the last row up.
 template <std::size_t N>
-[[nodiscard]] constexpr Bfp<N> backward_substitute(const Mat<N, N, Q30>& t, const Bfp<N>& r) noexcept {
-  Bfp<N> x;
-  x.exp2 = r.exp2;
-  for (std::size_t k = 0; k < N; ++k) {
-    const std::size_t i = N - 1U - k;
-    // |Σ T_ji x_j| <= |column below i| |x| <= sqrt(11) sqrt(11) 2^59 < 2^63: no wrap.
-    std::int64_t acc = align_q60(r.m[i], r.exp2, x.exp2);
-    for (std::size_t j = i + 1U; j < N; ++j) {
-      acc -= std::int64_t{t(j, i).raw} * x.m[j];
-    }
-    bfp_store(x, i, div_round(acc, t(i, i).raw), i + 1U, N);
-  }
-  return x;
+[[nodiscard]] constexpr Bfp<N> forward_substitute(const Mat<N, N, Q30>& t,
+                                                  const Bfp<N>& r) noexcept {
+  return forward_substitute(t, r, std::size_t{N}, DivideByDiagonal<N>{t});
 }
 
-// Entry i times 2^-e_i, in the format QOut, saturating.
-template <QFormat QOut, std::size_t N>
-[[nodiscard]] constexpr Vec<N, QOut> from_bfp(const Bfp<N>& v, const std::array<int, N>& e) noexcept {
+// Solves Tᵀ x = r for the same T, from the last row of the leading n x n block up.
+template <std::size_t N, typename Count, typename Divide>
+[[nodiscard]] constexpr Bfp<N> backward_substitute(const Mat<N, N, Q30>& t, const Bfp<N>& r,
+                                                   Count n, Divide divide) noexcept {
+  Bfp<N> x;
+  x.exp2 = r.exp2;
+  for_each_index(n, [&](std::size_t k) HAPTOS_FX_INLINE {
+    const std::size_t i = n - 1U - k;
+    // |Σ T_ji x_j| <= |column below i| |x| <= sqrt(11) sqrt(11) 2^59 < 2^63: no wrap.
+    std::int64_t acc = align_q60(r.m[i], r.exp2, x.exp2);
+    for_each_index_in(i + 1U, n, n, [&](std::size_t j) HAPTOS_FX_INLINE {
+      acc -= std::int64_t{t(j, i).raw} * x.m[j];
+    });
+    bfp_store(x, i, divide(acc, i), i + 1U, n, n);
+  });
+  return x;
+}
+template <std::size_t N>
+[[nodiscard]] constexpr Bfp<N> backward_substitute(const Mat<N, N, Q30>& t,
+                                                   const Bfp<N>& r) noexcept {
+  return backward_substitute(t, r, std::size_t{N}, DivideByDiagonal<N>{t});
+}
+
+// Entry i times 2^-e_i, in the format QOut, saturating; entries past n are zero.
+template <QFormat QOut, std::size_t N, typename Count = std::size_t>
+[[nodiscard]] constexpr Vec<N, QOut> from_bfp(const Bfp<N>& v, const std::array<int, N>& e,
+                                              Count n = N) noexcept {
   Vec<N, QOut> out;
-  for (std::size_t i = 0; i < N; ++i) {
+  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
     out.e[i] = QOut::from_raw(scale_pow2_sat(v.m[i], v.exp2 - kQ30Bits - e[i] + QOut::kFracBits));
-  }
+  });
   return out;
 }
 

@@ -7,11 +7,27 @@
 // factor. L_ij = C_ij / D_j is formed on the fly in int64 (Q30 with 33 bits of headroom) only as a
 // multiplier inside the factorisation.
 // Solve: C u = b (forward, dividing by D), then Cᵀ x = D u (backward), in block floating point.
+//
+// Each pivot is divided into once: the factorisation stores 1/D_j with 32 significant bits
+// (relative error <= 2^-32, below the 2^-29 of the solve's mantissas) and every L_ij and every
+// step of both substitutions multiplies by it. A 64-bit division costs tens of cycles on a PC
+// and is a library call on a Cortex-M4; the multiply is one 64x64 -> 128 product on a 64-bit
+// host and two 32x32 -> 64 products elsewhere, with the same result bit for bit. The scaled
+// matrix is formed directly in Q60 (an exact shift), the precision the factorisation sums in.
+//
+// A factor may cover only the leading n x n block of its N x N storage (ldlt_factor_leading):
+// a 3-joint arm in 6-joint storage then costs a 3x3 factorisation and solve, not a padded 6x6.
+// With the block size as a Dim<n> (a robot's joint count) every loop is unrolled and the factor
+// lives in registers until it is stored: the same numbers, bit for bit, about a fifth faster for
+// a 6x6 on a PC (tests/bench/firmware/robot_bench.cpp, minv_v), where the factor and the solve
+// are bound by the latency of their dependent steps rather than by their arithmetic.
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "haptos/fx/bfp.hpp"
 #include "haptos/fx/mat.hpp"
@@ -21,76 +37,250 @@
 
 namespace haptos::fx {
 
+namespace detail {
+// 1/D for a pivot D = d 2^-30 (Q30 raw d >= 1) as m 2^-shift: m = round(2^shift / d) in
+// (2^31, 2^32], shift = 31 + bit_width(d) in [32, 62]. Zero (m = 0) for a block past the factor.
+struct PivotReciprocal {
+  std::uint64_t m = 0;
+  int shift = 0;
+};
+
+inline constexpr int kReciprocalBits = 31;  // m > 2^31: 32 significant bits
+
+[[nodiscard]] constexpr PivotReciprocal pivot_reciprocal(std::int32_t d_raw) noexcept {
+  const auto d = static_cast<std::uint64_t>(d_raw);
+  const int shift = kReciprocalBits + static_cast<int>(std::bit_width(d));
+  return PivotReciprocal{div_round_mag(std::uint64_t{1} << shift, d), shift};
+}
+
+// round(x / D) for x != INT64_MIN, ties away from zero: round(|x| m 2^-shift) with the sign of x.
+// Portable form: |x| m (up to 95 bits) is split at bit 31, and high = floor(|x| m 2^-31) < 2^64
+// holds all the rounding needs, since the half added, 2^(shift-1), is a multiple of 2^31
+// (shift >= 32); floor((h + 2^(k-1)) / 2^k) = (floor(h / 2^(k-1)) + 1) / 2 never carries out.
+[[nodiscard]] constexpr std::int64_t mul_reciprocal_split(std::int64_t x,
+                                                          PivotReciprocal r) noexcept {
+  constexpr int kSplit = 31;
+  constexpr std::uint64_t kLowMask = (std::uint64_t{1} << kSplit) - 1U;
+  const std::uint64_t mag = magnitude(x);  // < 2^63: (mag >> 31) m < 2^64, (mag & mask) m < 2^63
+  const std::uint64_t high = (mag >> kSplit) * r.m + (((mag & kLowMask) * r.m) >> kSplit);
+  const int down = r.shift - kSplit;  // >= 1
+  const std::uint64_t q = ((high >> (down - 1)) + 1U) >> 1U;
+  return x < 0 ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q);
+}
+
+// The same value: on 64-bit hosts one 64x64 -> 128 multiply, floor((x m + 2^(shift-1) - [x < 0])
+// / 2^shift), which is the same rounding rule (ldlt_test checks the two agree bit for bit).
+[[nodiscard]] constexpr std::int64_t mul_reciprocal(std::int64_t x, PivotReciprocal r) noexcept {
+#if defined(__SIZEOF_INT128__)
+  __extension__ using Int128 = __int128;
+  constexpr int kSignShift = 63;
+  constexpr int kWordBits = 64;
+  const Int128 p = Int128{x} * static_cast<std::int64_t>(r.m) +
+                   ((std::int64_t{1} << (r.shift - 1)) + (x >> kSignShift));
+  // p >> shift from its two words (shift in [32, 62]): the quotient fits an int64 (|q| <= |x|,
+  // d >= 1), so the bits above the low word are copies of its sign.
+  const auto low = static_cast<std::uint64_t>(p);
+  const auto high = static_cast<std::uint64_t>(p >> kWordBits);
+  return static_cast<std::int64_t>((high << (kWordBits - r.shift)) | (low >> r.shift));
+#else
+  return mul_reciprocal_split(x, r);
+#endif
+}
+
+// round(x 2^-30), ties away from zero, for |x| < 2^62 (every sum of the factorisation).
+[[nodiscard]] constexpr std::int64_t round_q60_to_q30(std::int64_t x) noexcept {
+  constexpr int kSignShift = 63;
+  constexpr std::int64_t kHalf = std::int64_t{1} << (kQ30Bits - 1);
+  return (x + kHalf + (x >> kSignShift)) >> kQ30Bits;
+}
+}  // namespace detail
+
 template <std::size_t N>
 struct LdltFactor {
   Mat<N, N, Q30> c;           // C = L D, lower triangle (upper zero); D_i = c(i, i)
   std::array<int, N> exp2{};  // A = P C D⁻¹ Cᵀ P with P = diag(2^exp2_i) (spd.hpp)
+  std::array<detail::PivotReciprocal, N> d_inv{};  // 1 / D_i
+  std::size_t n = N;  // the factored leading block; c, exp2 and d_inv are zero past it
   SolveStatus status = SolveStatus::kNotPositiveDefinite;  // kOk once factored
 };
 
 namespace detail {
-// Factors S (Q30, entries below 1, lower triangle read) into C in place.
-template <std::size_t N>
-[[nodiscard]] constexpr SolveStatus ldlt_in_place(Mat<N, N, Q30>& s, Q30 pivot_min_rel) noexcept {
-  const std::int64_t floor_q60 = pivot_floor_q60(s, pivot_min_rel);
-  for (std::size_t i = 0; i < N; ++i) {
-    std::array<std::int64_t, N> l_row{};  // L_ik = C_ik / D_k, Q30 in int64
-    for (std::size_t j = 0; j <= i; ++j) {
-      // S_ij - Σ L_ik C_jk in Q60; |L_ik C_jk| = |L_ik L_jk| D_k <= sqrt(S_ii S_jj) <= 1.
-      std::int64_t acc = std::int64_t{s(i, j).raw} * (std::int64_t{1} << kQ30Bits);
-      for (std::size_t k = 0; k < j; ++k) {
-        acc -= l_row[k] * s(j, k).raw;
-      }
-      if (i == j) {
-        const SolveStatus st = check_pivot(acc, floor_q60);
-        if (st != SolveStatus::kOk) {
-          s = Mat<N, N, Q30>{};
-          return st;
-        }
-      } else {
-        l_row[j] = div_round(acc, s(j, j).raw);
-      }
-      s(i, j) = Q30::from_raw(saturate(round_shift(acc, kQ30Bits)));
+// Equilibrates and factors the leading n x n block of `a` (lower triangle read) into f, which
+// comes in zeroed; a failure raises kSingular and returns why. The scaled
+// S_ij = A_ij 2^(30 - F - e_i - e_j) (spd.hpp) is formed directly in Q60, where the shift is never
+// negative (e_i + e_j <= 32 - F for int32 diagonals) and therefore exact.
+// n is a std::size_t or a Dim<k> (bfp.hpp: for_each_index): the same arithmetic either way. The
+// factor is built in local arrays (registers for a Dim) and stored once at the end.
+template <std::size_t N, int kF, typename Count>
+[[nodiscard]] constexpr SolveStatus ldlt_scaled(const Mat<N, N, Q<kF>>& a, Count n,
+                                                LdltFactor<N>& f, Q30 pivot_min_rel) noexcept {
+  constexpr int kQ60Shift = kQ30Bits + kSpdTopBits - kF;  // S_ij in Q60: A_ij << (this - e_i - e_j)
+  constexpr int kOverTwoBits = 2 * kQ30Bits + 2;          // |S_ij| >= 2^61 in Q60: S_ij >= 2
+  std::array<int, N> exp2{};
+  const bool diagonal_positive = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
+    if (a(i, i).raw <= 0) {
+      return false;
     }
-    for (std::size_t j = i + 1U; j < N; ++j) {
-      s(i, j) = Q30{};
-    }
+    exp2[i] =
+        row_exponent(static_cast<int>(std::bit_width(static_cast<std::uint32_t>(a(i, i).raw))), kF);
+    return true;
+  });
+  if (!diagonal_positive) {
+    raise(Status::kSingular);
+    return SolveStatus::kNotPositiveDefinite;
   }
+  std::array<std::int64_t, N * N> s60{};  // S, lower triangle, row-major
+  std::int32_t top = 0;                   // max S_ii in Q30 (the pivot floor)
+  const bool scaled = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
+    const bool row_scaled = for_each_index_while(count_through(i), [&](auto j) HAPTOS_FX_INLINE {
+      const int shift = kQ60Shift - exp2[i] - exp2[j];
+      const int bits = static_cast<int>(std::bit_width(magnitude(a(i, j).raw)));
+      if (bits != 0 && bits + shift >= kOverTwoBits) {
+        return false;
+      }
+      // A zero entry may come with any shift (tiny diagonals): it stays zero without one.
+      s60[i * N + j] =
+          bits == 0 ? 0
+                    : static_cast<std::int64_t>(static_cast<std::uint64_t>(a(i, j).raw) << shift);
+      return true;
+    });
+    const auto s_ii = static_cast<std::int32_t>(round_q60_to_q30(s60[i * N + i]));
+    top = s_ii > top ? s_ii : top;
+    return row_scaled;
+  });
+  if (!scaled) {
+    raise(Status::kSingular);
+    return SolveStatus::kNotPositiveDefinite;
+  }
+  const std::int64_t floor_q60 = std::int64_t{top} * pivot_min_rel.raw;
+  std::array<std::int32_t, N * N> c{};  // C = L D, lower triangle, row-major
+  std::array<PivotReciprocal, N> d_inv{};
+  SolveStatus st = SolveStatus::kOk;
+  const bool factored = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
+    std::array<std::int64_t, N> l_row{};  // L_ik = C_ik / D_k, Q30 in int64
+    // S_ij - Σ L_ik C_jk in Q60 for j < i (C_ij, L_ij), then for j = i (the pivot);
+    // |L_ik C_jk| = |L_ik L_jk| D_k <= sqrt(S_ii S_jj) <= 1.
+    for_each_index(i, [&](auto j) HAPTOS_FX_INLINE {
+      std::int64_t acc = s60[i * N + j];
+      for_each_index(j, [&](auto k) HAPTOS_FX_INLINE { acc -= l_row[k] * c[j * N + k]; });
+      l_row[j] = mul_reciprocal(acc, d_inv[j]);
+      c[i * N + j] = saturate(round_q60_to_q30(acc));
+    });
+    std::int64_t pivot_q60 = s60[i * N + i];
+    for_each_index(i, [&](auto k) HAPTOS_FX_INLINE { pivot_q60 -= l_row[k] * c[i * N + k]; });
+    st = check_pivot(pivot_q60, floor_q60);
+    const std::int32_t d_raw = saturate(round_q60_to_q30(pivot_q60));
+    if (st == SolveStatus::kOk && d_raw == 0) {
+      // A threshold pivot_min_rel <= 2^-30 let through a pivot below 1/2 LSB of Q30: it has no
+      // reciprocal, and the solve would divide by zero.
+      raise(Status::kSingular);
+      st = SolveStatus::kNearSingular;
+    }
+    if (st != SolveStatus::kOk) {
+      return false;
+    }
+    c[i * N + i] = d_raw;
+    d_inv[i] = pivot_reciprocal(d_raw);
+    return true;
+  });
+  if (!factored) {
+    return st;
+  }
+  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
+    for_each_index(count_through(i),
+                   [&](auto j) HAPTOS_FX_INLINE { f.c(i, j) = Q30::from_raw(c[i * N + j]); });
+  });
+  f.exp2 = exp2;
+  f.d_inv = d_inv;
   return SolveStatus::kOk;
 }
-}  // namespace detail
 
-// Factors the SPD matrix a (any Q format). On failure f.c is zero, f.status says why and
-// kSingular is raised.
-template <std::size_t N, int kF>
-constexpr SolveStatus ldlt_factor(const Mat<N, N, Q<kF>>& a, LdltFactor<N>& f,
-                                  Q30 pivot_min_rel = kDefaultPivotMinRel) noexcept {
+template <std::size_t N, int kF, typename Count>
+constexpr SolveStatus ldlt_factor_count(const Mat<N, N, Q<kF>>& a, Count n, LdltFactor<N>& f,
+                                        Q30 pivot_min_rel) noexcept {
   static_assert(N <= kMaxDim, "ldlt_factor: up to kMaxDim");
-  f.status = detail::factor_scaled_spd(
-      a, f.c, f.exp2, pivot_min_rel,
-      [](Mat<N, N, Q30>& m, Q30 rel) { return detail::ldlt_in_place(m, rel); });
+  f.n = n;
+  f.c = Mat<N, N, Q30>{};
+  f.exp2 = std::array<int, N>{};
+  f.d_inv = std::array<detail::PivotReciprocal, N>{};
+  f.status = detail::ldlt_scaled(a, n, f, pivot_min_rel);
+  if (f.status != SolveStatus::kOk) {
+    f.c = Mat<N, N, Q30>{};
+    f.exp2 = std::array<int, N>{};
+    f.d_inv = std::array<detail::PivotReciprocal, N>{};
+  }
   return f.status;
 }
 
-// x = A⁻¹ b in the format QOut (saturating). A failed factor gives x = 0 and returns its status.
-template <QFormat QOut, std::size_t N, int kF>
-constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b,
-                                 Vec<N, QOut>& x) noexcept {
+template <QFormat QOut, std::size_t N, int kF, typename Count>
+constexpr SolveStatus ldlt_solve_count(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b, Count n,
+                                       Vec<N, QOut>& x) noexcept {
   x = Vec<N, QOut>{};
   if (f.status != SolveStatus::kOk) {
     return f.status;
   }
-  detail::Bfp<N> rhs;
-  if (!detail::to_bfp(b, f.exp2, rhs)) {
+  Bfp<N> rhs;
+  if (!to_bfp(b, f.exp2, rhs, n)) {
     return SolveStatus::kOk;
   }
-  detail::Bfp<N> du = detail::forward_substitute(f.c, rhs);
-  for (std::size_t i = 0; i < N; ++i) {
-    du.m[i] = static_cast<std::int32_t>(
-        detail::round_shift(std::int64_t{f.c(i, i).raw} * du.m[i], detail::kQ30Bits));
-  }
-  x = detail::from_bfp<QOut>(detail::backward_substitute(f.c, du), f.exp2);
+  const auto divide = [&f](std::int64_t acc, std::size_t i) {
+    return mul_reciprocal(acc, f.d_inv[i]);
+  };
+  Bfp<N> du = forward_substitute(f.c, rhs, n, divide);
+  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
+    du.m[i] =
+        static_cast<std::int32_t>(round_shift(std::int64_t{f.c(i, i).raw} * du.m[i], kQ30Bits));
+  });
+  x = from_bfp<QOut>(backward_substitute(f.c, du, n, divide), f.exp2, n);
   return SolveStatus::kOk;
+}
+}  // namespace detail
+
+// Factors the leading n x n block of the SPD matrix a (any Q format; n <= N, the lower triangle is
+// read, nothing past n). On failure f.c is zero, f.status says why (kNotPositiveDefinite: a
+// diagonal entry <= 0, an off-diagonal one that scales to 2 or more, or a pivot <= 0;
+// kNearSingular: a pivot below pivot_min_rel times the largest scaled diagonal entry) and
+// kSingular is raised.
+template <std::size_t N, int kF>
+constexpr SolveStatus ldlt_factor_leading(const Mat<N, N, Q<kF>>& a, std::size_t n,
+                                          LdltFactor<N>& f,
+                                          Q30 pivot_min_rel = kDefaultPivotMinRel) noexcept {
+  return detail::ldlt_factor_count(a, n < N ? n : N, f, pivot_min_rel);
+}
+
+// The same for a block size fixed at compile time (a robot's joint count): the same factor.
+template <std::size_t N, int kF, std::size_t kN>
+constexpr SolveStatus ldlt_factor_leading(const Mat<N, N, Q<kF>>& a, Dim<kN> n, LdltFactor<N>& f,
+                                          Q30 pivot_min_rel = kDefaultPivotMinRel) noexcept {
+  static_assert(kN <= N, "ldlt_factor_leading: the block must fit the storage");
+  return detail::ldlt_factor_count(a, n, f, pivot_min_rel);
+}
+
+// Factors the whole SPD matrix a.
+template <std::size_t N, int kF>
+constexpr SolveStatus ldlt_factor(const Mat<N, N, Q<kF>>& a, LdltFactor<N>& f,
+                                  Q30 pivot_min_rel = kDefaultPivotMinRel) noexcept {
+  return ldlt_factor_leading(a, Dim<N>{}, f, pivot_min_rel);
+}
+
+// x = A⁻¹ b in the format QOut (saturating) for the block the factor covers: entries of b past
+// f.n are not read, those of x are zero. A failed factor gives x = 0 and returns its status.
+template <QFormat QOut, std::size_t N, int kF>
+constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b,
+                                 Vec<N, QOut>& x) noexcept {
+  return detail::ldlt_solve_count(f, b, f.n < N ? f.n : N, x);
+}
+
+// The same with the block size of the factor known at compile time (the same x, bit for bit);
+// a factor of another size is solved as by the run-time form.
+template <QFormat QOut, std::size_t N, int kF, std::size_t kN>
+constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b, Dim<kN> n,
+                                 Vec<N, QOut>& x) noexcept {
+  static_assert(kN <= N, "ldlt_solve: the block must fit the storage");
+  if (f.n != kN) {
+    return ldlt_solve(f, b, x);
+  }
+  return detail::ldlt_solve_count(f, b, n, x);
 }
 
 }  // namespace haptos::fx

@@ -1,7 +1,7 @@
 # Tests of firmware/robot (label unit): the fixed-point kinematics and dynamics against the
-# double twin, the drive terms against their definitions, the operational-space helpers, the
-# kernels' accumulator and the on-target model check (natively and under qemu-aarch64); against
-# KDL, the model generator and the kernels' general-frame paths (build machine only).
+# double twin, the drive terms against their definitions, the operational-space helpers and the
+# on-target model check (natively and under qemu-aarch64); against KDL, the model generator and
+# the kernels' general-frame paths (build machine only).
 #
 # The twin's reference results come from haptos-model-reference (host/tools/modelgen), run on
 # the build machine: the twin needs urdfdom and toml++, which the cross sysroots do not have.
@@ -34,11 +34,11 @@ add_custom_command(
   VERBATIM)
 add_custom_target(robot_reference_files DEPENDS ${_reference_files})
 
-# On every platform: against the twin's reference, the drive terms, the operational-space helpers,
-# the kernels' accumulator. They read the reference files (plain structs, reference_set.hpp).
+# On every platform: against the twin's reference, the drive terms, the operational-space helpers
+# and the on-target model check. They read the reference files (plain structs, reference_set.hpp).
 haptos_test(robot_unit_test
   SOURCES twin_comparison_test.cpp drive_terms_test.cpp operational_space_test.cpp
-          exact_sum_test.cpp model_check_test.cpp
+          model_check_test.cpp
   DEPS haptos_robot
   LABELS unit)
 target_include_directories(robot_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/host/tools/modelgen/include)

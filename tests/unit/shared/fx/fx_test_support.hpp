@@ -57,6 +57,26 @@ inline void expect_within(const std::string& name, const MaxError& e, double lsb
   EXPECT_LE(e.worst, bound_lsb * lsb_abs) << name << " at input " << e.at;
 }
 
+__extension__ typedef __int128 Int128;  // GCC and Clang on 64-bit hosts; exact for 12 products
+
+// round(sum 2^-s) with ties away from zero, saturated to int32: the reference for one rounding.
+inline std::int32_t reference_round(Int128 sum, int s) {
+  Int128 q = sum;
+  if (s > 0) {
+    const Int128 d = Int128{1} << s;
+    q = sum / d;
+    const Int128 r = sum % d;
+    if (2 * (r < 0 ? -r : r) >= d) {
+      q += sum < 0 ? -1 : 1;
+    }
+  } else {
+    q = sum * (Int128{1} << -s);
+  }
+  const Int128 hi = INT32_MAX;
+  const Int128 lo = INT32_MIN;
+  return static_cast<std::int32_t>(q > hi ? hi : (q < lo ? lo : q));
+}
+
 // Clears the sticky word around a test body so that flags from other tests do not leak in.
 class StickyTest : public ::testing::Test {
  protected:

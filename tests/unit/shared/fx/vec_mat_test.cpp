@@ -23,25 +23,8 @@ using testing::Rng;
 
 class FxVecMatTest : public testing::StickyTest {};
 
-__extension__ typedef __int128 Int128;  // GCC and Clang on 64-bit hosts; exact for 12 products
-
-// round(sum 2^-s) with ties away from zero, saturated to int32: the reference for one rounding.
-std::int32_t reference_round(Int128 sum, int s) {
-  Int128 q = sum;
-  if (s > 0) {
-    const Int128 d = Int128{1} << s;
-    q = sum / d;
-    const Int128 r = sum % d;
-    if (2 * (r < 0 ? -r : r) >= d) {
-      q += sum < 0 ? -1 : 1;
-    }
-  } else {
-    q = sum * (Int128{1} << -s);
-  }
-  const Int128 hi = INT32_MAX;
-  const Int128 lo = INT32_MIN;
-  return static_cast<std::int32_t>(q > hi ? hi : (q < lo ? lo : q));
-}
+using testing::Int128;
+using testing::reference_round;
 
 template <std::size_t N, int kF>
 Vec<N, Q<kF>> random_vec(Rng& rng, int shift) {

@@ -13,29 +13,40 @@
 
 namespace haptos::robot {
 
-// After crba(): factors the model's n x n block of data.M_kg_m2 into data.M_ldlt. A model with
-// fewer than kMaxJoints joints has the block padded with a decoupled diagonal equal to its largest
-// diagonal entry, which changes neither the scaling nor the pivots of the real block. kOk, or why
-// not (then fx::Status::kSingular is raised and mass_solve() gives zero).
+// The joint counts the factor and the solve are compiled for with loops of known length (the
+// generated models: PUMA 560 and UR5e have six joints, the PHANToM three); any other count takes
+// the run-time loops, with the same results.
+inline constexpr std::size_t kArmJoints = 6;
+inline constexpr std::size_t kPositionerJoints = 3;
+
+// After crba(): factors the model's n x n block of data.M_kg_m2 into data.M_ldlt (the leading
+// block of the kMaxJoints storage: a 3-joint arm costs a 3x3 factorisation). kOk, or why not
+// (then fx::Status::kSingular is raised and mass_solve() gives zero).
 fx::SolveStatus mass_factor(const RobotModel& model, RobotData& data);
 
 // x = M⁻¹ v with the factor of the last mass_factor(), in the format QOut (v in any format:
-// torques for accelerations, Jacobian columns for operational-space terms). Entries past
-// n_joints are zero.
+// torques for accelerations, Jacobian columns for operational-space terms). Entries of v past
+// n_joints are not read; those of x are zero.
 template <fx::QFormat QOut, int kF>
 fx::SolveStatus mass_solve(const RobotModel& model, const RobotData& data,
                            const JointArray<fx::Q<kF>>& v, JointArray<QOut>& x) {
-  const std::size_t n = model.n_joints < kMaxJoints ? model.n_joints : kMaxJoints;
+  static_cast<void>(model);  // the factor knows its block: data.M_ldlt.n == n_joints
   fx::Vec<kMaxJoints, fx::Q<kF>> rhs;
-  for (std::size_t i = 0; i < n; ++i) {
-    rhs[i] = v[i];
-  }
+  rhs.e = v;
   fx::Vec<kMaxJoints, QOut> solution;
-  const fx::SolveStatus status = fx::ldlt_solve(data.M_ldlt, rhs, solution);
-  x = JointArray<QOut>{};
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = solution[i];
+  fx::SolveStatus status = fx::SolveStatus::kOk;
+  switch (data.M_ldlt.n) {  // the same solution, in loops unrolled for the shipped robots' sizes
+    case kArmJoints:
+      status = fx::ldlt_solve(data.M_ldlt, rhs, fx::Dim<kArmJoints>{}, solution);
+      break;
+    case kPositionerJoints:
+      status = fx::ldlt_solve(data.M_ldlt, rhs, fx::Dim<kPositionerJoints>{}, solution);
+      break;
+    default:
+      status = fx::ldlt_solve(data.M_ldlt, rhs, solution);
+      break;
   }
+  x = solution.e;
   return status;
 }
 

@@ -5,7 +5,7 @@
 #include <cstddef>
 
 #include "haptos/fx/rotation.hpp"
-#include "haptos/robot/detail/exact_sum.hpp"
+#include "haptos/fx/accum.hpp"
 #include "haptos/robot/detail/linalg.hpp"
 #include "haptos/robot/formats.hpp"
 
@@ -24,12 +24,12 @@ struct Pose {
                                                    const Vec3<QPos>& p_b) noexcept {
   Vec3<QPos> p_a;
   for (std::size_t r = 0; r < detail::kDims; ++r) {
-    detail::ExactSum<detail::kRotBits + QPos::kFracBits> acc;
+    fx::Accum<detail::kRotBits + QPos::kFracBits> acc;
     acc.add(T_a_b.p_m[r]);
     for (std::size_t c = 0; c < detail::kDims; ++c) {
       acc.add_product(T_a_b.R(r, c), p_b[c]);
     }
-    p_a[r] = acc.template round<QPos>();
+    p_a[r] = fx::round<QPos>(acc);
   }
   return p_a;
 }

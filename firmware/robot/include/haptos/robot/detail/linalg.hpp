@@ -1,6 +1,6 @@
-// The few 3D products the kernels need, on ExactSum (exact_sum.hpp): the same results as fx's
-// rotate / rotate_inverse / cross / compose / mul (one rounding of the exact sum, ties away from
-// zero, saturating with Status::kOverflow), at the cost of the hot loops rather than of fx::Accum.
+// The few 3D products the kernels need, on fx::Accum: the same results as fx's rotate /
+// rotate_inverse / cross / compose / mul (one rounding of the exact sum, ties away from zero,
+// saturating with Status::kOverflow), written for 3-vectors and Q30 rotations only.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +9,7 @@
 #include "haptos/fx/q.hpp"
 #include "haptos/fx/rotation.hpp"
 #include "haptos/fx/vec.hpp"
-#include "haptos/robot/detail/exact_sum.hpp"
+#include "haptos/fx/accum.hpp"
 
 namespace haptos::robot::detail {
 
@@ -22,9 +22,9 @@ using V3 = fx::Vec<3, fx::Q<kF>>;
 // a b in QOut.
 template <fx::QFormat QOut, int kFa, int kFb>
 [[nodiscard]] constexpr QOut product(fx::Q<kFa> a, fx::Q<kFb> b) noexcept {
-  ExactSum<kFa + kFb> s;
+  fx::Accum<kFa + kFb> s;
   s.add_product(a, b);
-  return s.template round<QOut>();
+  return fx::round<QOut>(s);
 }
 
 // R x.
@@ -32,11 +32,11 @@ template <int kF>
 [[nodiscard]] constexpr V3<kF> rotate(const fx::Rot3& R, const V3<kF>& x) noexcept {
   V3<kF> y;
   for (std::size_t r = 0; r < kDims; ++r) {
-    ExactSum<kRotBits + kF> s;
+    fx::Accum<kRotBits + kF> s;
     for (std::size_t c = 0; c < kDims; ++c) {
       s.add_product(R(r, c), x[c]);
     }
-    y[r] = s.template round<fx::Q<kF>>();
+    y[r] = fx::round<fx::Q<kF>>(s);
   }
   return y;
 }
@@ -46,11 +46,11 @@ template <int kF>
 [[nodiscard]] constexpr V3<kF> rotate_inverse(const fx::Rot3& R, const V3<kF>& x) noexcept {
   V3<kF> y;
   for (std::size_t r = 0; r < kDims; ++r) {
-    ExactSum<kRotBits + kF> s;
+    fx::Accum<kRotBits + kF> s;
     for (std::size_t c = 0; c < kDims; ++c) {
       s.add_product(R(c, r), x[c]);
     }
-    y[r] = s.template round<fx::Q<kF>>();
+    y[r] = fx::round<fx::Q<kF>>(s);
   }
   return y;
 }
@@ -62,10 +62,10 @@ template <fx::QFormat QOut, int kFa, int kFb>
   for (std::size_t r = 0; r < kDims; ++r) {
     const std::size_t s = (r + 1U) % kDims;
     const std::size_t t = (r + 2U) % kDims;
-    ExactSum<kFa + kFb> sum;
+    fx::Accum<kFa + kFb> sum;
     sum.add_product(a[s], b[t]);
     sum.sub_product(a[t], b[s]);
-    out[r] = sum.template round<QOut>();
+    out[r] = fx::round<QOut>(sum);
   }
   return out;
 }
@@ -75,11 +75,11 @@ template <fx::QFormat QOut, int kFa, int kFb>
   fx::Rot3 out;
   for (std::size_t r = 0; r < kDims; ++r) {
     for (std::size_t c = 0; c < kDims; ++c) {
-      ExactSum<2 * kRotBits> s;
+      fx::Accum<2 * kRotBits> s;
       for (std::size_t k = 0; k < kDims; ++k) {
         s.add_product(R_a_b(r, k), R_b_c(k, c));
       }
-      out(r, c) = s.template round<fx::Q30>();
+      out(r, c) = fx::round<fx::Q30>(s);
     }
   }
   return out;
