@@ -35,17 +35,41 @@ target_include_directories(haptos_viz PRIVATE ${HAPTOS_OSMESA_INCLUDE_DIR} ${urd
 target_link_libraries(haptos_viz PRIVATE ${HAPTOS_OSMESA_LIBRARY} PNG::PNG Freetype::Freetype
   ${urdfdom_LIBRARIES})
 
+# Telemetry → scene: recordings, the live subscriber, the telemetry and wall scene builders and
+# the names of the firmware's codes (the safety and tools headers, no firmware code is linked).
+haptos_host_library(haptos_viz_telemetry
+  SOURCES
+    src/live.cpp
+    src/replay.cpp
+    src/telemetry_names.cpp
+    src/telemetry_scene.cpp
+    src/wall_scene.cpp
+  DEPS haptos_viz haptos_recording haptos_sim_link)
+target_include_directories(haptos_viz_telemetry PRIVATE
+  $<TARGET_PROPERTY:haptos_safety,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:haptos_tools,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:haptos_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
+
 # Command-line parsing is its own library so that the tests can check it without running a render.
 haptos_host_library(haptos_viz_cli
-  SOURCES cli/options.cpp cli/robot_snapshot.cpp
-  DEPS haptos_viz CLI11::CLI11)
+  SOURCES cli/options.cpp cli/plot.cpp cli/robot_snapshot.cpp cli/subprocess.cpp
+          cli/telemetry_run.cpp
+  DEPS haptos_viz haptos_viz_telemetry haptos_telemetry_csv CLI11::CLI11)
 target_include_directories(haptos_viz_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_compile_definitions(haptos_viz_cli PRIVATE
+  HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
+# GCC 12 reports a potential null dereference inside CLI11's inlined string splitting (a false
+# positive in the library, as host/telemetry notes).
+target_compile_options(haptos_viz_cli PRIVATE -Wno-null-dereference)
 
 haptos_executable(haptos-viz SOURCES cli/main.cpp DEPS haptos_viz_cli)
 
 # Frames per second of the robot scenes; with the other benchmarks in build/<preset>/bench/.
 haptos_bench(bench_viz_render SOURCES bench/bench_render.cpp DEPS haptos_viz_cli)
-if(TARGET bench_viz_render)
-  target_compile_definitions(bench_viz_render PRIVATE
-    HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
-endif()
+haptos_bench(bench_viz_telemetry SOURCES bench/bench_telemetry.cpp DEPS haptos_viz_telemetry)
+foreach(bench bench_viz_render bench_viz_telemetry)
+  if(TARGET ${bench})
+    target_compile_definitions(${bench} PRIVATE
+      HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
+  endif()
+endforeach()

@@ -3,7 +3,7 @@
 # Regenerate goldens on purpose: HAPTOS_UPDATE_SNAPSHOTS=1 ctest -L snapshot -j1 (host/viz/README.md).
 haptos_host_library(haptos_snapshot
   SOURCES snapshot.cpp scenes.cpp
-  DEPS haptos_viz haptos_viz_cli GTest::gtest)
+  DEPS haptos_viz haptos_viz_cli haptos_viz_telemetry GTest::gtest)
 target_compile_definitions(haptos_snapshot PRIVATE
   HAPTOS_SNAPSHOT_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/snapshots"
   HAPTOS_SNAPSHOT_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/snapshot-output"

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "haptos/viz/mesh_io.hpp"
+#include "haptos/viz/telemetry_scene.hpp"
 #include "haptos/viz/tessellate.hpp"
 #include "haptos/viz/urdf_robot.hpp"
 #include "robot_snapshot.hpp"
@@ -109,6 +110,75 @@ Scene robot_scene_at(const std::filesystem::path& urdf, const std::vector<double
   view.height_px = kHeight_px;
   view.title = title;
   return cli::robot_snapshot_scene(model, q, view);
+}
+
+namespace {
+
+constexpr double kUradPerRad = 1e6;
+constexpr std::uint64_t kFrameTime_ns = 2'500'000'000;  // 2.5 s after the recording's start
+constexpr std::uint8_t kStateActive = 3;                 // safety::SafetyState::kActive
+constexpr std::uint16_t kGravityTool = 2;
+constexpr std::uint16_t kWallTool = 3;
+
+wire::TelemetryFrame frame_at(const std::vector<double>& q_rad, std::uint16_t tool,
+                              const Eigen::Vector3d& force_N) {
+  wire::TelemetryFrame f;
+  f.seq = 2500;
+  f.t_ns = kFrameTime_ns;
+  f.cycle = 2500;
+  f.tool_id = tool;
+  f.safety_state = kStateActive;
+  f.ft_status = wire::FtStatus::kOk;
+  f.n_joints = static_cast<std::uint8_t>(q_rad.size());
+  for (std::size_t k = 0; k < q_rad.size(); ++k) {
+    f.q_urad[k] = static_cast<std::int32_t>(std::lround(q_rad[k] * kUradPerRad));
+  }
+  for (int a = 0; a < 3; ++a) {
+    f.force_sensor_mN[a] = static_cast<std::int32_t>(std::lround(force_N[a] * 1000.0));
+  }
+  return f;
+}
+
+const std::vector<double> kWallPose_rad = {0.3, 0.9, 2.6, 0.0, 0.6, 0.0};
+constexpr double kWallPenetration_m = 0.012;
+
+Scene telemetry_scene_of(const std::filesystem::path& models_dir,
+                         const wire::TelemetryFrame& frame, const WallGeometry& wall) {
+  TelemetrySceneModel model{load_urdf(models_dir / "puma560.urdf"), wall};
+  FrameView view;
+  view.width_px = kWidth_px;
+  view.height_px = kHeight_px;
+  return telemetry_scene(model, frame, TelemetryContext{0, ""}, view);
+}
+
+}  // namespace
+
+wire::TelemetryFrame puma_telemetry_frame() {
+  return frame_at({0.0, std::numbers::pi / 4, std::numbers::pi, 0.0, std::numbers::pi / 4, 0.0},
+                  kGravityTool, {8.0, -4.0, -15.0});
+}
+
+wire::TelemetryFrame wall_telemetry_frame() {
+  wire::TelemetryFrame f = frame_at(kWallPose_rad, kWallTool, {0.0, 0.0, -24.0});
+  f.tool_state[kWallPenetrationWord_um] = 12'000;
+  f.tool_state[kWallForceWord_mN] = 24'000;
+  f.tool_state[kWallContactWord] = 1;
+  return f;
+}
+
+Scene telemetry_puma_scene(const std::filesystem::path& models_dir) {
+  return telemetry_scene_of(models_dir, puma_telemetry_frame(), WallGeometry{});
+}
+
+// The floor plane 12 mm above the handle, so the handle is in contact as the frame says.
+Scene telemetry_wall_scene(const std::filesystem::path& models_dir) {
+  const RobotModel robot = load_urdf(models_dir / "puma560.urdf");
+  const wire::TelemetryFrame frame = wall_telemetry_frame();
+  WallGeometry wall;
+  wall.plane.offset_m =
+      handle_pose(robot, telemetry_joint_angles(robot, frame)).translation().z() +
+      kWallPenetration_m;
+  return telemetry_scene_of(models_dir, frame, wall);
 }
 
 Renderer& renderer() {

@@ -5,6 +5,7 @@
 #include <functional>
 #include <numbers>
 
+#include "haptos/viz/telemetry_scene.hpp"
 #include "scenes.hpp"
 #include "snapshot.hpp"
 
@@ -51,6 +52,32 @@ TEST(Snapshot, Ur5eHome) {
 // Turned 17° to the side, upper arm raised 23°, lower arm 17° back toward the base.
 TEST(Snapshot, Phantom10aWorking) {
   expect_robot_golden("phantom10a.urdf", {0.3, 0.4, -0.3}, "PHANToM 1.0A", "phantom10a_working");
+}
+
+// haptos-viz's telemetry scenes: the PUMA from a fixed telemetry state with the overlay and the
+// force arrow at the handle, and the wall tool in contact with its plane.
+TEST(Snapshot, TelemetryPuma560) {
+  EXPECT_TRUE(matches_golden(render(telemetry_puma_scene(kModels)), "telemetry_puma560"));
+}
+
+TEST(Snapshot, TelemetryWall) {
+  EXPECT_TRUE(matches_golden(render(telemetry_wall_scene(kModels)), "telemetry_wall"));
+}
+
+// A telemetry state that differs only in the measured force (overlay text and arrow length) must
+// not pass as the golden: the telemetry goldens can fail.
+TEST(SnapshotSensitivity, ChangedTelemetryStateIsRejected) {
+  if (updating_goldens()) GTEST_SKIP() << "goldens are being rewritten";
+  wire::TelemetryFrame frame = puma_telemetry_frame();
+  frame.force_sensor_mN[2] = -25'000;  // 17.5 N → 26.6 N: a longer arrow, another number
+  TelemetrySceneModel model{load_urdf(kModels / "puma560.urdf"), {}};
+  FrameView view;
+  view.width_px = kWidth_px;
+  view.height_px = kHeight_px;
+  const Comparison c = compare_images(render(telemetry_scene(model, frame, {}, view)),
+                                      read_png(golden_path("telemetry_puma560")));
+  EXPECT_FALSE(c.matches()) << c.differing_px << " pixels differ, " << c.max_tile_differing_px
+                            << " in the worst tile";
 }
 
 // The metric must tell a changed scene from the golden, and let an invisible change pass.

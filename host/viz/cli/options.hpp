@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "haptos/viz/camera.hpp"
+#include "haptos/viz/wall_scene.hpp"
 
 namespace haptos::viz::cli {
 
@@ -20,12 +21,53 @@ struct RobotSource {
   std::filesystem::path urdf;
   std::vector<double> q;  // empty: every actuated joint at zero
 };
-using Source = std::variant<RobotSource>;
+// A telemetry recording (.htrec, host/telemetry).
+struct ReplaySource {
+  std::filesystem::path file;
+};
+// Telemetry arriving on a UDP address, watched for duration_s (or until SIGINT).
+struct LiveSource {
+  std::string url;
+  double duration_s = 10.0;
+};
+using Source = std::variant<RobotSource, ReplaySource, LiveSource>;
 
+// One picture: of the robot source, of a recording at snapshot_s seconds from its first telemetry
+// frame, or of the newest live state when the watch ends.
 struct PngOutput {
   std::filesystem::path path;
+  double snapshot_s = 0.0;
 };
-using Output = std::variant<PngOutput>;
+// A PNG sequence DIR/frame-00000.png ... at ViewOptions::fps.
+struct FramesOutput {
+  std::filesystem::path dir;
+};
+// An H.264 MP4 made by ffmpeg from raw RGB frames at ViewOptions::fps.
+struct VideoOutput {
+  std::filesystem::path path;
+};
+// Time-series PNGs (gnuplot) and CSV tables of a recording, into dir.
+struct PlotOutput {
+  std::filesystem::path dir;
+};
+using Output = std::variant<PngOutput, FramesOutput, VideoOutput, PlotOutput>;
+
+// Which robot a telemetry stream is drawn with: a URDF file, or a robot of models_dir by name,
+// or (both empty) the robot its joint count implies (telemetry_names.hpp).
+struct TelemetryOptions {
+  std::filesystem::path urdf;
+  std::string robot;
+  std::filesystem::path models_dir;
+  // The wall tool's geometry (not in the telemetry): --wall, else the recording's parameter
+  // events, else the tool's defaults.
+  std::optional<WallGeometry> wall;
+  double start_s = 0.0;      // replay window for frames and videos, from the first frame
+  double end_s = -1.0;       // < 0: the recording's end
+  double speed = 1.0;        // recording seconds per video second
+};
+
+inline constexpr double kDefaultFps = 30.0;
+inline constexpr double kMaxFps = 240.0;
 
 // A camera given on the command line: position, target, vertical field of view.
 struct UserCamera {
@@ -46,12 +88,14 @@ struct ViewOptions {
   std::string title;                 // drawn top left when not empty
   int supersample = kDefaultSupersample;
   int multisample = 0;  // samples a pixel instead of supersampling; 0 is off
+  double fps = kDefaultFps;  // frames a second of --frames, --video and the live view
 };
 
 struct Options {
   Source source;
   Output output;
   ViewOptions view;
+  TelemetryOptions telemetry;
 };
 
 // What the command line asks for: run with options, print help, or fail with one line.

@@ -7,6 +7,7 @@
 #include "haptos/viz/error.hpp"
 #include "haptos/viz/renderer.hpp"
 #include "haptos/viz/robot_scene.hpp"
+#include "telemetry_run.hpp"
 
 namespace haptos::viz::cli {
 namespace {
@@ -38,6 +39,8 @@ struct Job {
   const Options& options;
   std::ostream& err;
 
+  Scene operator()(const ReplaySource&) const { throw VizError("not a robot source"); }
+  Scene operator()(const LiveSource&) const { throw VizError("not a robot source"); }
   Scene operator()(const RobotSource& source) const {
     const RobotModel model = load_urdf(source.urdf);
     for (const std::string& w : model.warnings) err << "haptos-viz: warning: " << w << "\n";
@@ -48,7 +51,7 @@ struct Job {
 };
 
 void write(const Output& output, const Image& image) {
-  std::visit([&](const PngOutput& png) { write_png(png.path, image); }, output);
+  write_png(std::get<PngOutput>(output).path, image);
 }
 
 }  // namespace
@@ -84,6 +87,7 @@ Scene robot_snapshot_scene(const RobotModel& model, const std::vector<double>& q
 }
 
 int run(const Options& options, std::ostream& err) {
+  if (!std::holds_alternative<RobotSource>(options.source)) return run_telemetry(options, err);
   try {
     const Scene scene = std::visit(Job{options, err}, options.source);
     RendererOptions renderer_options;
