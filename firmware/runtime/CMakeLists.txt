@@ -7,5 +7,5 @@ haptos_firmware_library(haptos_runtime
     src/idle_tool.cpp
     src/servo.cpp
     src/tool.cpp
-  DEPS haptos_safety haptos::shared)
+  DEPS haptos_safety haptos_robot haptos::shared)
 target_include_directories(haptos_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,6 +5,7 @@ haptos_firmware_library(haptos_safety
     src/checks.cpp
     src/command_shaping.cpp
     src/event_log.cpp
+    src/singularity.cpp
     src/supervisor.cpp
   DEPS haptos::shared)
 target_include_directories(haptos_safety PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

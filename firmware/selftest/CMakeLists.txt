@@ -24,9 +24,13 @@ add_custom_command(
   COMMENT "Generating fixed-point self-test vectors (double-precision expectations)"
   VERBATIM)
 
+# The servo check (servo_check.hpp) links the runtime, the tools and the servo model per robot
+# into the image; its report line names are listed for the image's judge (tests/cross).
+set_property(GLOBAL PROPERTY HAPTOS_SERVO_CHECKS servo.puma560.gravity)
 haptos_firmware_library(haptos_selftest
-  SOURCES src/check.cpp src/selftest.cpp src/fx_checks.cpp ${HAPTOS_FX_VECTORS_HEADER}
-  DEPS haptos_selftest_text haptos::shared haptos_robot)
+  SOURCES src/check.cpp src/selftest.cpp src/fx_checks.cpp src/servo_check.cpp
+          ${HAPTOS_FX_VECTORS_HEADER}
+  DEPS haptos_selftest_text haptos::shared haptos_robot haptos_servo_config)
 target_include_directories(haptos_selftest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                   ${_generated_dir})
 

@@ -54,7 +54,9 @@ get_property(_manifest GLOBAL PROPERTY HAPTOS_FX_VECTORS_MANIFEST)
 # The self-test image also runs firmware/robot's model check, one "robot.<name>" line per model.
 get_property(_robots GLOBAL PROPERTY HAPTOS_ROBOT_MODELS)
 list(TRANSFORM _robots PREPEND robot.)
-string(JOIN "|" _extra_checks ${_robots})
+# ... and the servo checks (firmware/selftest servo_check.hpp), one line each.
+get_property(_servo_checks GLOBAL PROPERTY HAPTOS_SERVO_CHECKS)
+string(JOIN "|" _extra_checks ${_robots} ${_servo_checks})
 # kExitStatusFault of boards/mps2-common/include/haptos/boards/mps2/board.hpp
 set(_fault_exit_status 3)
 

@@ -58,7 +58,7 @@ if(MODE STREQUAL "selftest")
 
   set(reported 0)
   foreach(line IN LISTS lines)
-    if(line MATCHES "^(fx|robot)\\.")
+    if(line MATCHES "^(fx|robot|servo)\\.")
       math(EXPR reported "${reported} + 1")
       if(NOT line MATCHES "  PASS$")
         fail("not a pass: ${line}")

@@ -52,6 +52,12 @@ void check(const std::uint8_t* data, std::size_t size) {
     case FrameKind::kControl:
       check_typed(data, size, frame.control);
       break;
+    case FrameKind::kPortSnapshot:
+      check_typed(data, size, frame.port_snapshot);
+      break;
+    case FrameKind::kPortWrite:
+      check_typed(data, size, frame.port_write);
+      break;
   }
 }
 

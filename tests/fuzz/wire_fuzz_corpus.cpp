@@ -67,7 +67,11 @@ int main(int argc, char** argv) {
     write(frames_dir / ("event_" + std::to_string(i)), frame_bytes(f));
     store(f, haptos::wire::testing::random_control(rng));
     write(frames_dir / ("control_" + std::to_string(i)), frame_bytes(f));
-    n_frames += 5;
+    store(f, haptos::wire::testing::random_port_snapshot(rng));
+    write(frames_dir / ("port_snapshot_" + std::to_string(i)), frame_bytes(f));
+    store(f, haptos::wire::testing::random_port_write(rng));
+    write(frames_dir / ("port_write_" + std::to_string(i)), frame_bytes(f));
+    n_frames += 7;
   }
 
   for (int s = 0; s < kStreams; ++s) {

@@ -46,7 +46,7 @@ void select_tool(const ServoModel& model, ServoData& data, std::uint16_t tool_id
 void set_param(const ServoModel& model, ServoData& data, std::uint16_t param_id,
                std::int32_t value) {
   const ToolEntry* tool = active_tool(model, data);
-  const bool ok = tool != nullptr && set_tool_param(*tool, data.tool, param_id, value);
+  const bool ok = tool != nullptr && set_tool_param(*tool, data.tool, param_id, value, model.estimator.rate_Hz);
   log_runtime(data, ok ? RuntimeEvent::kParamSet : RuntimeEvent::kParamRejected,
               {{static_cast<std::int32_t>(param_id), WireUnit::none}, {value, WireUnit::none}});
 }

@@ -50,7 +50,9 @@ void estimate(const EstimatorModel& model, EstimatorData& data,
   data.last_seq = frame.seq;
   data.last_t_ns = frame.t_ns;
 
-  const bool from_encoders = (frame.valid & wire::kSensorValidEncoder) != 0U;
+  // A board that resolves its own kinematics (the TRC board: the PUMA wrist is coupled, trc.md §3)
+  // sends joint angles; otherwise the angles come from the encoder counts.
+  const bool from_encoders = (frame.valid & wire::kSensorValidPosition) == 0U;
   const bool board_velocity = (frame.valid & wire::kSensorValidVelocity) != 0U;
   // Frames elapsed since the previous sample: the difference spans them all.
   // (Capped: a gap that large is a fault of its own, and the count must stay an int32.)

@@ -1,10 +1,75 @@
 #include "haptos/runtime/servo.hpp"
 
 #include "haptos/fx/status.hpp"
+#include "haptos/fx/vec.hpp"
+#include "haptos/robot/forward_kinematics.hpp"
+#include "haptos/robot/inverse_dynamics.hpp"
+#include "haptos/robot/jacobian.hpp"
 #include "haptos/safety/wire_units.hpp"
 
 namespace haptos::runtime {
 namespace {
+
+using safety::QPos;
+using safety::SingularityMeasureId;
+
+// Each joint's ∂p/∂q_j of a point p fixed to the last link, from the tool point's Jacobian:
+// v_p = v_tool + ω × (p - p_tool), so column j is J_lin,j + J_ang,j × (p - p_tool) (base axes).
+std::array<fx::Vec<3, QPos>, kMaxJoints> point_jacobian(const robot::RobotData& rd,
+                                                        const fx::Vec<3, QPos>& p_base_m,
+                                                        std::size_t n_joints) {
+  constexpr std::size_t kAngularRow = 3;
+  constexpr std::size_t kAxes = 3;
+  const fx::Vec<3, QPos> arm_m = p_base_m - rd.T_base_tool.p_m;
+  std::array<fx::Vec<3, QPos>, kMaxJoints> dp{};
+  for (std::size_t j = 0; j < kMaxJoints; ++j) {
+    if (j >= n_joints) {
+      break;
+    }
+    fx::Vec<3, QPos> lin;
+    fx::Vec<3, QPos> ang;
+    for (std::size_t a = 0; a < kAxes; ++a) {
+      lin[a] = rd.J_base_tool(a, j);
+      ang[a] = rd.J_base_tool(kAngularRow + a, j);
+    }
+    dp[j] = lin + fx::cross<QPos>(ang, arm_m);
+  }
+  return dp;
+}
+
+// FK, Jacobians and g(q) at the estimate: once per cycle, for the tool and the supervisor.
+void robot_kinematics(const robot::RobotModel& robot, ServoData& data) {
+  robot::RobotData& rd = data.robot;
+  for (std::size_t j = 0; j < kMaxJoints; ++j) {
+    rd.q[j] = j < robot.n_joints ? data.estimator.q_rad[j] : QJointPos::zero();
+    rd.qd[j] = j < robot.n_joints ? data.estimator.qd_rad_per_s[j] : QJointVel::zero();
+    rd.qdd[j] = robot::QJointAcc::zero();
+  }
+  robot::forward_kinematics(robot, rd);
+  robot::jacobians(robot, rd);
+  robot::gravity_torque(robot, rd);
+}
+
+safety::SingularityInput singularities(const ServoModel& model, const ServoData& data) {
+  const SingularityModel& sm = model.singularities;
+  const JointArray<QJointPos>& q = data.estimator.q_rad;
+  safety::SingularityInput s;
+  if (sm.wrist_joint < kMaxJoints) {
+    s.measures[safety::index_of(SingularityMeasureId::kWrist)] =
+        safety::wrist_singularity(q, sm.wrist_joint);
+  }
+  if (sm.elbow_joint < kMaxJoints) {
+    s.measures[safety::index_of(SingularityMeasureId::kElbow)] =
+        safety::elbow_singularity(q, sm.elbow_joint, sm.elbow_stretched_rad);
+  }
+  if (sm.shoulder && model.robot != nullptr && sm.wrist_centre_link < model.robot->n_joints) {
+    const fx::Vec<3, QPos>& p_wrist_m = data.robot.T_base_link[sm.wrist_centre_link].p_m;
+    s.measures[safety::index_of(SingularityMeasureId::kShoulder)] = safety::shoulder_singularity(
+        p_wrist_m, point_jacobian(data.robot, p_wrist_m, model.robot->n_joints),
+        model.robot->n_joints, sm.shoulder_offset_m);
+  }
+  return s;
+}
 
 safety::SupervisorInput supervisor_input(const ServoModel& model, const ServoData& data,
                                          const wire::SensorFrame& sensor) {
@@ -25,8 +90,10 @@ safety::SupervisorInput supervisor_input(const ServoModel& model, const ServoDat
   in.q_step_rad = est.q_step_rad;
   in.force_sensor_N = est.force_raw_N;
   in.torque_sensor_Nm = est.torque_raw_Nm;
-  if (model.singularity_joint < kMaxJoints) {
-    in.singularity = safety::wrist_singularity(est.q_rad, model.singularity_joint);
+  in.singularity = singularities(model, data);
+  in.workspace_checked = model.limits.workspace_checked && model.robot != nullptr;
+  if (in.workspace_checked) {
+    in.p_base_tool_m = data.robot.T_base_tool.p_m;
   }
   return in;
 }
@@ -51,15 +118,22 @@ void servo_step(const ServoModel& model, ServoData& data, const wire::SensorFram
   fx::clear_sticky();
   estimate(model.estimator, data.estimator, sensor);
 
+  if (model.robot != nullptr) {
+    robot_kinematics(*model.robot, data);
+  }
+  // The supervisor's geometry (singularity measures, tool point) is taken before the tool runs:
+  // a tool may use the robot data as scratch, and the checks must not depend on what it did.
+  const safety::SupervisorInput checked = supervisor_input(model, data, sensor);
+
   data.tau_tool_Nm = JointArray<QTorque>{};
   if (const ToolEntry* tool = active_tool(model, data); tool != nullptr) {
-    const ToolInput in{data.cycle, &data.estimator, sensor.ft_status};
+    const ToolInput in{data.cycle, &data.estimator, sensor.ft_status, model.robot,
+                       model.robot != nullptr ? &data.robot : nullptr, model.estimator.rate_Hz};
     tool->step(in, data.tool, data.tau_tool_Nm);
   }
 
   cmd = wire::CommandFrame{};
-  safety::supervisor_step(model.limits, data.supervisor, supervisor_input(model, data, sensor),
-                          data.tau_tool_Nm, cmd);
+  safety::supervisor_step(model.limits, data.supervisor, checked, data.tau_tool_Nm, cmd);
   cmd.seq = ++data.command_seq;
   cmd.t_ns = sensor.t_ns;
   cmd.sensor_seq = sensor.seq;

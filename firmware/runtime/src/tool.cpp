@@ -22,7 +22,7 @@ void reset_tool_state(const ToolEntry& entry, ToolState& state) noexcept {
 }
 
 bool set_tool_param(const ToolEntry& entry, ToolState& state, std::uint16_t param_id,
-                    std::int32_t value) noexcept {
+                    std::int32_t value, std::uint32_t rate_Hz) noexcept {
   for (std::size_t i = 0; i < kMaxToolParams; ++i) {
     if (i >= entry.n_params) {
       break;
@@ -32,7 +32,12 @@ bool set_tool_param(const ToolEntry& entry, ToolState& state, std::uint16_t para
       if (value < p.min_value || value > p.max_value) {
         return false;
       }
-      state.params[i] = value;
+      std::array<std::int32_t, kMaxToolParams> proposed = state.params;
+      proposed[i] = value;
+      if (entry.params_ok != nullptr && !entry.params_ok(proposed, rate_Hz)) {
+        return false;
+      }
+      state.params = proposed;
       return true;
     }
   }

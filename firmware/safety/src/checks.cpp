@@ -63,7 +63,7 @@ void check_timing(const SafetyLimits& limits, SupervisorData& data, const Superv
             {as_value(limits.period_jitter_max_ns), WireUnit::ns}});
     }
   }
-  if (in.compute_ns > limits.compute_max_ns) {
+  if (limits.compute_checked && in.compute_ns > limits.compute_max_ns) {
     trip(data, in.cycle, FaultCode::kCycleOverrun,
          {{as_value(in.compute_ns), WireUnit::ns}, {as_value(limits.compute_max_ns), WireUnit::ns}});
   }
@@ -123,10 +123,14 @@ void check_ft(const SafetyLimits& limits, SupervisorData& data, const Supervisor
 }
 
 void check_geometry(const SafetyLimits& limits, SupervisorData& data, const SupervisorInput& in) {
-  if (in.singularity.enabled && in.singularity.value < limits.singularity_hard) {
-    trip(data, in.cycle, FaultCode::kSingularity,
-         {{in.singularity.value.raw, WireUnit::fx_raw},
-          {limits.singularity_hard.raw, WireUnit::fx_raw}});
+  for (std::size_t m = 0; m < kSingularityMeasures; ++m) {
+    const SingularityMeasure& measure = in.singularity.measures[m];
+    if (measure.enabled && measure.value < limits.singularity[m].hard) {
+      // Which measure (SingularityMeasureId), its value and the margin, raw Q24 (rad or m).
+      trip(data, in.cycle, FaultCode::kSingularity,
+           {{as_value(m), WireUnit::none}, {measure.value.raw, WireUnit::fx_raw},
+            {limits.singularity[m].hard.raw, WireUnit::fx_raw}});
+    }
   }
   if (!in.workspace_checked) {
     return;

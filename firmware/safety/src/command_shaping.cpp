@@ -34,12 +34,16 @@ QTorque soft_limit_torque(const JointLimits& lim, QJointPos q_rad,
 JointArray<QTorque> singularity_torque(const SafetyLimits& limits,
                                        const SingularityInput& s) noexcept {
   JointArray<QTorque> tau{};
-  if (!s.enabled || s.value >= limits.singularity_soft) {
-    return tau;
-  }
-  const QTorque push = fx::mul<QTorque>(limits.singularity_gain_Nm, limits.singularity_soft - s.value);
-  for (std::size_t j = 0; j < kMaxJoints; ++j) {
-    tau[j] = fx::mul<QTorque>(push, s.gradient_per_rad[j]);
+  for (std::size_t m = 0; m < kSingularityMeasures; ++m) {
+    const SingularityMeasure& measure = s.measures[m];
+    const SingularityLimit& lim = limits.singularity[m];
+    if (!measure.enabled || measure.value >= lim.soft) {
+      continue;
+    }
+    const QTorque push = fx::mul<QTorque>(lim.gain_Nm, lim.soft - measure.value);
+    for (std::size_t j = 0; j < kMaxJoints; ++j) {
+      tau[j] += fx::mul<QTorque>(push, measure.gradient_per_rad[j]);
+    }
   }
   return tau;
 }

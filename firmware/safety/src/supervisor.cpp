@@ -164,15 +164,4 @@ void supervisor_step(const SafetyLimits& limits, SupervisorData& data, const Sup
   }
 }
 
-SingularityInput wrist_singularity(const JointArray<QJointPos>& q_rad, std::size_t joint) noexcept {
-  SingularityInput s;
-  s.enabled = joint < kMaxJoints;
-  if (!s.enabled) {
-    return s;
-  }
-  s.value = fx::convert<QSingularity>(fx::abs(q_rad[joint]));
-  s.gradient_per_rad[joint] = q_rad[joint].raw < 0 ? -QSingularity::one() : QSingularity::one();
-  return s;
-}
-
 }  // namespace haptos::safety

@@ -2,6 +2,7 @@
 
 #include "haptos/robot/model_check.hpp"
 #include "haptos/selftest/platform.hpp"
+#include "haptos/selftest/servo_check.hpp"
 
 namespace haptos::selftest {
 namespace {
@@ -146,6 +147,16 @@ SelftestSummary selftest_run() {
   }
   if (robots > kMaxRobotChecks) {
     ++summary.failed;  // a model the report cannot name is a failure, not a silent skip
+  }
+  for (std::size_t i = 0; i < kServoCheckCount; ++i) {
+    const CheckResult result = run_servo_check(i);
+    selftest_format_result(result, line);
+    emit(line);
+    if (result.passed) {
+      ++summary.passed;
+    } else {
+      ++summary.failed;
+    }
   }
   emit_summary(summary);
   return summary;

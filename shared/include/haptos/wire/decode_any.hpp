@@ -1,6 +1,6 @@
 // decode_any: decodes a buffer of unknown kind and says which kind arrived; for links that carry
 // several kinds (the firmware hears SensorFrames and ControlFrames on one socket, the host hears
-// TelemetryFrames and EventFrames).
+// TelemetryFrames and EventFrames, a recorder may see every kind).
 #pragma once
 
 #include <cstddef>
@@ -12,6 +12,8 @@
 #include "haptos/wire/decode_reason.hpp"
 #include "haptos/wire/event_frame.hpp"
 #include "haptos/wire/frame_codec.hpp"
+#include "haptos/wire/port_snapshot_frame.hpp"
+#include "haptos/wire/port_write_frame.hpp"
 #include "haptos/wire/protocol.hpp"
 #include "haptos/wire/sensor_frame.hpp"
 #include "haptos/wire/telemetry_frame.hpp"
@@ -19,7 +21,8 @@
 namespace haptos::wire {
 
 static_assert(WireFrame<SensorFrame> && WireFrame<CommandFrame> && WireFrame<TelemetryFrame> &&
-              WireFrame<EventFrame> && WireFrame<ControlFrame>);
+              WireFrame<EventFrame> && WireFrame<ControlFrame> &&
+              WireFrame<PortSnapshotFrame> && WireFrame<PortWriteFrame>);
 
 // One frame of any kind; `kind` says which member is active. A union keeps it at the size of the
 // largest kind, so it can live on an MCU stack.
@@ -31,6 +34,8 @@ struct AnyFrame {
     TelemetryFrame telemetry;
     EventFrame event;
     ControlFrame control;
+    PortSnapshotFrame port_snapshot;
+    PortWriteFrame port_write;
   };
 
   constexpr AnyFrame() : sensor{} {}
@@ -48,9 +53,13 @@ constexpr void store(AnyFrame& a, const F& f) {
     a.telemetry = f;
   } else if constexpr (std::is_same_v<F, EventFrame>) {
     a.event = f;
-  } else {
-    static_assert(std::is_same_v<F, ControlFrame>);
+  } else if constexpr (std::is_same_v<F, ControlFrame>) {
     a.control = f;
+  } else if constexpr (std::is_same_v<F, PortSnapshotFrame>) {
+    a.port_snapshot = f;
+  } else {
+    static_assert(std::is_same_v<F, PortWriteFrame>);
+    a.port_write = f;
   }
 }
 
@@ -86,6 +95,10 @@ constexpr DecodeReason decode_any(const std::uint8_t* p, std::size_t n, AnyFrame
       return detail::decode_into<EventFrame>(p, h, out);
     case FrameKind::kControl:
       return detail::decode_into<ControlFrame>(p, h, out);
+    case FrameKind::kPortSnapshot:
+      return detail::decode_into<PortSnapshotFrame>(p, h, out);
+    case FrameKind::kPortWrite:
+      return detail::decode_into<PortWriteFrame>(p, h, out);
   }
   return DecodeReason::kUnknownKind;  // unreachable: check_envelope accepted the kind
 }
@@ -103,6 +116,10 @@ constexpr std::size_t encode(const AnyFrame& a, std::uint8_t* out, std::size_t o
       return encode(a.event, out, out_cap_B);
     case FrameKind::kControl:
       return encode(a.control, out, out_cap_B);
+    case FrameKind::kPortSnapshot:
+      return encode(a.port_snapshot, out, out_cap_B);
+    case FrameKind::kPortWrite:
+      return encode(a.port_write, out, out_cap_B);
   }
   return 0;
 }

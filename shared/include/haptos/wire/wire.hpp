@@ -10,6 +10,8 @@
 #include "haptos/wire/decode_reason.hpp"
 #include "haptos/wire/event_frame.hpp"
 #include "haptos/wire/frame_codec.hpp"
+#include "haptos/wire/port_snapshot_frame.hpp"
+#include "haptos/wire/port_write_frame.hpp"
 #include "haptos/wire/protocol.hpp"
 #include "haptos/wire/sensor_frame.hpp"
 #include "haptos/wire/stream.hpp"

@@ -49,13 +49,14 @@ ServoModel make_model() {
   l.lost_frames_max = kLostMax;
   l.arm_ramp_ns = kArmRamp_ns;
   safety::set_ati_delta_ranges(l);
-  l.singularity_soft = safety::QSingularity::from_double(kSingularitySoft_rad);
-  l.singularity_hard = safety::QSingularity::from_double(kSingularityHard_rad);
-  l.singularity_gain_Nm = safety::QSingularityGain::from_double(kSingularityGain_Nm_per_rad);
+  l.singularity[safety::index_of(safety::SingularityMeasureId::kWrist)] = {
+      safety::QSingularity::from_double(kSingularitySoft_rad),
+      safety::QSingularity::from_double(kSingularityHard_rad),
+      safety::QSingularityGain::from_double(kSingularityGain_Nm_per_rad)};
 
   m.tools = ToolTable{kTestTools, 2};
   m.initial_tool_id = kIdleToolId;
-  m.singularity_joint = kWristJoint;
+  m.singularities.wrist_joint = kWristJoint;
   m.telemetry_decimation = 1;
   return m;
 }

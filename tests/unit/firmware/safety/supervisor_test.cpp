@@ -79,6 +79,28 @@ TEST(Supervisor, WorkspaceBoxTripsWhenTheToolLeavesIt) {
   EXPECT_TRUE(found);
 }
 
+// A servo_step slower than its budget faults where compute time is real time, and not where the
+// simulator owns the clock (compute_checked off, as haptos-fw sets it in lockstep).
+TEST(Supervisor, ComputeOverrunTripsOnlyWhereItIsChecked) {
+  for (const bool checked : {true, false}) {
+    SafetyLimits l = limits();
+    l.compute_checked = checked;
+    SupervisorData d;
+    wire::CommandFrame cmd;
+    const JointArray<QTorque> tau{};
+    supervisor_step(l, d, good_input(0), tau, cmd);
+    supervisor_request(d, Request::kArm);
+    supervisor_step(l, d, good_input(1), tau, cmd);
+    ASSERT_EQ(d.state, SafetyState::kActive);
+    SupervisorInput slow = good_input(2);
+    slow.compute_ns = l.compute_max_ns + 1U;
+    supervisor_step(l, d, slow, tau, cmd);
+    EXPECT_EQ(d.latched.test(FaultCode::kCycleOverrun), checked);
+    EXPECT_EQ(d.state, checked ? SafetyState::kFault : SafetyState::kActive);
+    EXPECT_EQ(cmd.amp_enable_mask == 0U, checked);
+  }
+}
+
 TEST(CommandShaping, SoftLimitFieldOnlyEverPushesBackIntoTheRange) {
   const JointLimits j = limits().joints[0];
   const QJointVel still{};

@@ -2,6 +2,7 @@
 // here too, and the report is what the MCU test (tests/cross) parses.
 #include "haptos/robot/model_check.hpp"
 #include "haptos/selftest/selftest.hpp"
+#include "haptos/selftest/servo_check.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,19 +54,25 @@ TEST(Selftest, ReportHasOnePassingLinePerFunctionAndRobotAndTheTally) {
 
   std::size_t function_lines = 0;
   std::size_t robot_lines = 0;
+  std::size_t servo_lines = 0;
   for (const std::string& line : lines) {
     const bool function = line.rfind("fx.", 0) == 0;
     const bool robot = line.rfind("robot.", 0) == 0;
-    if (!function && !robot) continue;
+    const bool servo = line.rfind("servo.", 0) == 0;
+    if (!function && !robot && !servo) continue;
     function_lines += function ? 1U : 0U;
     robot_lines += robot ? 1U : 0U;
+    servo_lines += servo ? 1U : 0U;
     EXPECT_TRUE(ends_with(line, "  PASS")) << line;
   }
   EXPECT_EQ(function_lines, selftest_check_count());
   // One line per generated robot model (firmware/robot's on-target model check).
   EXPECT_EQ(robot_lines, robot::model_check_count());
   ASSERT_GT(robot_lines, 0U);
-  const std::size_t total = selftest_check_count() + robot::model_check_count();
+  // One line per servo check (firmware/selftest servo_check.hpp).
+  EXPECT_EQ(servo_lines, kServoCheckCount);
+  const std::size_t total =
+      selftest_check_count() + robot::model_check_count() + kServoCheckCount;
   EXPECT_EQ(lines.back(), "selftest: " + std::to_string(total) + " passed, 0 failed");
   EXPECT_EQ(summary.passed, total);
   EXPECT_EQ(summary.failed, 0U);

@@ -2,7 +2,7 @@
 # frame kind's codec, corruption handling, and the README layout tables against the code.
 haptos_test(wire_unit_tests
   SOURCES crc32c_test.cpp cobs_test.cpp stream_test.cpp frame_codec_test.cpp corruption_test.cpp
-          layout_readme_test.cpp
+          layout_readme_test.cpp port_frames_test.cpp
   DEPS haptos::shared
   LABELS unit)
 target_compile_definitions(wire_unit_tests PRIVATE

@@ -37,7 +37,9 @@ std::vector<Bytes> sample_frames(std::uint64_t seed) {
   return {
       testing::encoded(testing::random_sensor(rng)), testing::encoded(testing::random_command(rng)),
       testing::encoded(testing::random_telemetry(rng)),
-      testing::encoded(testing::random_event(rng)), testing::encoded(testing::random_control(rng))};
+      testing::encoded(testing::random_event(rng)), testing::encoded(testing::random_control(rng)),
+      testing::encoded(testing::random_port_snapshot(rng)),
+      testing::encoded(testing::random_port_write(rng))};
 }
 
 DecodeReason decode_bytes(const Bytes& f) {
@@ -75,8 +77,8 @@ TEST(WireCorruption, EverySingleBitFlipIsRejected) {
       }
     }
   }
-  // 8 seeds x (166 + 66 + 265 + 86 + 39) bytes x 8 bits.
-  EXPECT_EQ(flips, kSampleSeeds * 622 * 8);
+  // 8 seeds x (166 + 66 + 265 + 86 + 39 + 144 + 100) bytes x 8 bits.
+  EXPECT_EQ(flips, kSampleSeeds * 866 * 8);
 }
 
 // CRC-32C is linear: a flip pattern e goes undetected iff the XOR of the syndromes of its bits is

@@ -57,19 +57,28 @@ TEST(WireFrames, ControlRoundTrip) {
   check_round_trips<ControlFrame>(5, testing::random_control);
 }
 
+TEST(WireFrames, PortSnapshotRoundTrip) {
+  check_round_trips<PortSnapshotFrame>(8, testing::random_port_snapshot);
+}
+TEST(WireFrames, PortWriteRoundTrip) {
+  check_round_trips<PortWriteFrame>(9, testing::random_port_write);
+}
+
 TEST(WireFrames, SizesMatchTheProtocol) {
   EXPECT_EQ(kFrameSize_B<SensorFrame>, 166U);
   EXPECT_EQ(kFrameSize_B<CommandFrame>, 66U);
   EXPECT_EQ(kFrameSize_B<TelemetryFrame>, 265U);
   EXPECT_EQ(kFrameSize_B<EventFrame>, 86U);
   EXPECT_EQ(kFrameSize_B<ControlFrame>, 39U);
+  EXPECT_EQ(kFrameSize_B<PortSnapshotFrame>, 144U);
+  EXPECT_EQ(kFrameSize_B<PortWriteFrame>, 100U);
   EXPECT_EQ(kWireMaxFrame_B, 265U);
 }
 
 TEST(WireFrames, DecodeAnyTellsTheKindOfAMixedStream) {
   testing::Rng rng(6);
   int seen[kFrameKindLast + 1] = {};
-  for (int i = 0; i < 5000; ++i) {
+  for (int i = 0; i < 7000; ++i) {
     const AnyFrame sent = testing::random_any(rng);
     Bytes bytes(kWireMaxFrame_B);
     bytes.resize(encode(sent, bytes.data(), bytes.size()));
@@ -79,7 +88,7 @@ TEST(WireFrames, DecodeAnyTellsTheKindOfAMixedStream) {
     ++seen[static_cast<int>(got.kind)];
   }
   for (int k = kFrameKindFirst; k <= kFrameKindLast; ++k) {
-    EXPECT_GT(seen[k], 800) << "kind " << k;  // 5000 draws over 5 kinds: ~1000 each
+    EXPECT_GT(seen[k], 800) << "kind " << k;  // 7000 draws over 7 kinds: ~1000 each (sd ~30)
   }
 }
 

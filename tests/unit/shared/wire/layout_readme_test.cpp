@@ -160,6 +160,8 @@ TEST(WireLayout, KindTablesMatchCode) {
   expect_kind_table<TelemetryFrame>(tables, "TelemetryFrame");
   expect_kind_table<EventFrame>(tables, "EventFrame");
   expect_kind_table<ControlFrame>(tables, "ControlFrame");
+  expect_kind_table<PortSnapshotFrame>(tables, "PortSnapshotFrame");
+  expect_kind_table<PortWriteFrame>(tables, "PortWriteFrame");
 }
 
 // Sets field number `target` of the list to bytes 1, 2, 3, ... in wire order and leaves the rest
@@ -223,6 +225,8 @@ TEST(WireLayout, EachFieldIsWrittenAtItsTabledOffset) {
   expect_marked_bytes<TelemetryFrame>(tables, "TelemetryFrame");
   expect_marked_bytes<EventFrame>(tables, "EventFrame");
   expect_marked_bytes<ControlFrame>(tables, "ControlFrame");
+  expect_marked_bytes<PortSnapshotFrame>(tables, "PortSnapshotFrame");
+  expect_marked_bytes<PortWriteFrame>(tables, "PortWriteFrame");
 }
 
 std::uint64_t le_at(const std::vector<std::uint8_t>& b, std::size_t at, std::size_t n) {
@@ -309,6 +313,34 @@ TEST(WireLayout, EncodedKnownValuesSitAtTabledOffsets) {
   EXPECT_EQ(le_at(b, readme_offset(tables, "ControlFrame", "command"), 1), 3U);
   EXPECT_EQ(le_at(b, readme_offset(tables, "ControlFrame", "param_id"), 2), 0x0102U);
   EXPECT_EQ(le_at(b, readme_offset(tables, "ControlFrame", "param_value"), 4), 0xFFFFFFF9U);
+
+  constexpr std::size_t kU16_B = 2;  // stride of the u16 arrays
+  PortSnapshotFrame p{};
+  p.t_sim_ns = 5000000;
+  p.trc_regs[6] = 0x8040;  // STATUS (offset 0x0C): power on, calibrated
+  p.ft_valid = 1;
+  p.ft_rdt[35] = 0x7F;
+  p.inject = kInjectDropped;
+  b.resize(kWireMaxFrame_B);
+  b.resize(encode(p, b.data(), b.size()));
+  EXPECT_EQ(le_at(b, readme_offset(tables, "Header", "kind"), 1), 6U);
+  EXPECT_EQ(le_at(b, readme_offset(tables, "PortSnapshotFrame", "t_sim_ns"), 8), 5000000U);
+  EXPECT_EQ(le_at(b, readme_offset(tables, "PortSnapshotFrame", "trc_regs") + 6 * kU16_B, 2),
+            0x8040U);
+  EXPECT_EQ(b[readme_offset(tables, "PortSnapshotFrame", "ft_rdt") + 35], 0x7F);
+  EXPECT_EQ(le_at(b, readme_offset(tables, "PortSnapshotFrame", "inject"), 4), 1U);
+
+  PortWriteFrame w{};
+  w.cycle = 12;
+  w.flags = kPortWriteEndOfCycle;
+  ASSERT_TRUE(port_write_push(w, 0x30, 0x0800));
+  ASSERT_TRUE(port_write_push(w, 0x2E, 0x0001));
+  b.resize(kWireMaxFrame_B);
+  b.resize(encode(w, b.data(), b.size()));
+  EXPECT_EQ(le_at(b, readme_offset(tables, "PortWriteFrame", "n_writes"), 1), 2U);
+  EXPECT_EQ(b[readme_offset(tables, "PortWriteFrame", "write_offset") + 1], 0x2E);
+  EXPECT_EQ(le_at(b, readme_offset(tables, "PortWriteFrame", "write_value"), 2), 0x0800U);
+  EXPECT_EQ(le_at(b, readme_offset(tables, "PortWriteFrame", "write_value") + kU16_B, 2), 1U);
 }
 
 }  // namespace

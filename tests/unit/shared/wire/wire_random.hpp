@@ -152,6 +152,37 @@ inline ControlFrame random_control(Rng& rng) {
   return f;
 }
 
+inline PortSnapshotFrame random_port_snapshot(Rng& rng) {
+  PortSnapshotFrame f{};
+  f.seq = random_int<std::uint32_t>(rng);
+  f.t_ns = random_int<std::uint64_t>(rng);
+  f.t_sim_ns = random_int<std::uint64_t>(rng);
+  f.sim_step = random_int<std::uint32_t>(rng);
+  f.flags = random_int<std::uint8_t>(rng) & kPortSnapshotFlagsDefined;
+  fill_first(f.trc_regs, kTrcRegWords, rng);
+  f.din = random_int<std::uint32_t>(rng) & kPortSnapshotDinDefined;
+  f.ft_valid = random_below(rng, 2);
+  if (f.ft_valid != 0U) {
+    fill_first(f.ft_rdt, kFtRdtRecord_B, rng);
+  }
+  f.inject = random_int<std::uint32_t>(rng);
+  return f;
+}
+
+inline PortWriteFrame random_port_write(Rng& rng) {
+  PortWriteFrame f{};
+  f.seq = random_int<std::uint32_t>(rng);
+  f.t_ns = random_int<std::uint64_t>(rng);
+  f.cycle = random_int<std::uint32_t>(rng);
+  f.flags = random_int<std::uint8_t>(rng) & kPortWriteFlagsDefined;
+  f.n_writes = random_below(rng, kPortWriteMax + 1);
+  for (std::size_t k = 0; k < f.n_writes; ++k) {
+    f.write_offset[k] = static_cast<std::uint8_t>(2U * random_below(rng, kPortWindow_B / 2U));
+    f.write_value[k] = random_int<std::uint16_t>(rng);
+  }
+  return f;
+}
+
 // A random frame of a random kind.
 inline AnyFrame random_any(Rng& rng) {
   AnyFrame a{};
@@ -171,6 +202,12 @@ inline AnyFrame random_any(Rng& rng) {
       break;
     case FrameKind::kControl:
       store(a, random_control(rng));
+      break;
+    case FrameKind::kPortSnapshot:
+      store(a, random_port_snapshot(rng));
+      break;
+    case FrameKind::kPortWrite:
+      store(a, random_port_write(rng));
       break;
   }
   return a;

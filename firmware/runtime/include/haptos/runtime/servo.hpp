@@ -1,6 +1,7 @@
 // The servo runtime core: one cycle is one call of servo_step over a constant model and mutable
-// data (DESIGN §2): read SensorFrame → estimate → active virtual tool → safety supervisor →
-// CommandFrame. The board driver (TRC, sim link) fills the SensorFrame and ships the CommandFrame;
+// data (DESIGN §2): read SensorFrame → estimate → the robot's FK, Jacobians and g(q) (when the
+// model has a robot) → active virtual tool → singularity measures and workspace point →
+// safety supervisor → CommandFrame. The board driver (TRC, sim link) fills the SensorFrame and ships the CommandFrame;
 // the image's main loop feeds ControlFrames to handle_control between cycles, reports the compute
 // time of each cycle with record_compute_time, and sends what take_telemetry and drain_event give.
 #pragma once
@@ -8,6 +9,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "haptos/robot/robot_data.hpp"
+#include "haptos/robot/robot_model.hpp"
 #include "haptos/runtime/estimator.hpp"
 #include "haptos/runtime/tool.hpp"
 #include "haptos/safety/safety_limits.hpp"
@@ -18,14 +21,25 @@
 #include "haptos/wire/sensor_frame.hpp"
 #include "haptos/wire/telemetry_frame.hpp"
 
-namespace haptos::robot {
-struct RobotModel;
-}
-
 namespace haptos::runtime {
 
 // No joint is the wrist singularity joint.
 inline constexpr std::size_t kNoSingularityJoint = kMaxJoints;
+
+// Which singularity measures servo_step computes (firmware/safety singularity.hpp), each checked
+// against its SafetyLimits::singularity entry.
+struct SingularityModel {
+  // |q_j| of this joint (PUMA: joint 5, index 4), or none.
+  std::size_t wrist_joint = kNoSingularityJoint;
+  // The distance of q_j from its stretched-arm value (PUMA: joint 3, index 2), or none.
+  std::size_t elbow_joint = kNoSingularityJoint;
+  QJointPos elbow_stretched_rad{};
+  // The wrist centre's in-plane distance from the joint-1 axis (needs the robot model): the origin
+  // of link `wrist_centre_link` and the shoulder offset.
+  bool shoulder = false;
+  std::size_t wrist_centre_link = 0;
+  safety::QPos shoulder_offset_m{};
+};
 
 // Runtime events, beside the supervisor's fault and info codes (fault_codes.hpp).
 enum class RuntimeEvent : std::uint16_t {
@@ -41,13 +55,15 @@ enum class ToolRejection : std::int32_t {
 };
 
 struct ServoModel {
-  const robot::RobotModel* robot = nullptr;  // for tools that need the model; idle does not
+  // The robot's kinematics and dynamics: with it servo_step runs FK, the Jacobians and g(q) once
+  // per cycle (ServoData::robot) for the tools and the workspace and shoulder checks; idle and
+  // the joint-space checks work without.
+  const robot::RobotModel* robot = nullptr;
   EstimatorModel estimator{};
   safety::SafetyLimits limits{};
   ToolTable tools{};
   std::uint16_t initial_tool_id = 0;
-  // Joint whose |q| is the wrist singularity measure (PUMA: joint 5, index 4), or none.
-  std::size_t singularity_joint = kNoSingularityJoint;
+  SingularityModel singularities{};
   // One TelemetryFrame every this many cycles (1: every cycle).
   std::uint32_t telemetry_decimation = 1;
 };
@@ -58,6 +74,7 @@ struct ServoData {
   safety::SupervisorData supervisor{};
   std::size_t tool_index = 0;  // into model.tools
   ToolState tool{};
+  robot::RobotData robot{};  // this cycle's kinematics and dynamics, when the model has a robot
   JointArray<QTorque> tau_tool_Nm{};
   std::uint32_t compute_ns_last = 0;
   std::uint32_t command_seq = 0;

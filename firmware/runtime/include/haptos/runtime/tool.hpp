@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "haptos/robot/robot_data.hpp"
+#include "haptos/robot/robot_model.hpp"
 #include "haptos/runtime/estimator.hpp"
 #include "haptos/safety/formats.hpp"
 #include "haptos/wire/event_frame.hpp"
@@ -32,11 +34,17 @@ struct ToolParam {
   std::int32_t default_value = 0;
 };
 
-// What a tool may read each cycle.
+// What a tool may read each cycle. With a robot model, servo_step has run forward_kinematics,
+// jacobians and gravity_torque on `robot_data` at the estimated q and q̇ before the tool: a tool
+// reads T_base_tool, J_base_tool, J_tool_tool and tau_gravity_Nm there, and may run further
+// kernels of the robot library on it (its other fields are scratch for this cycle).
 struct ToolInput {
   std::uint64_t cycle = 0;
   const EstimatorData* state = nullptr;  // never null inside a tool step
   wire::FtStatus ft_status = wire::FtStatus::kAbsent;
+  const robot::RobotModel* robot = nullptr;  // null: the tool has no robot (idle works without)
+  robot::RobotData* robot_data = nullptr;    // non-null exactly when robot is
+  std::uint32_t rate_Hz = 0;                 // the servo rate, 1 / T
 };
 
 // What a tool owns: its parameter values (index = position in its table) and its state words.
@@ -48,12 +56,18 @@ struct ToolState {
 // The one signature every tool implements. tau_Nm arrives zeroed; the tool fills n_joints entries.
 using ToolStepFn = void (*)(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm);
 
+// A tool's check of a whole parameter set (values already within their ranges) at the servo rate:
+// relations between parameters, such as a wall's passivity bound. Null: every in-range set is fine.
+using ToolParamsCheckFn = bool (*)(const std::array<std::int32_t, kMaxToolParams>& params,
+                                   std::uint32_t rate_Hz);
+
 struct ToolEntry {
   std::uint16_t id = 0;
   const char* name = "";
   ToolStepFn step = nullptr;
   const ToolParam* params = nullptr;  // n_params entries, or null for none
   std::size_t n_params = 0;
+  ToolParamsCheckFn params_ok = nullptr;
 };
 
 struct ToolTable {
@@ -67,8 +81,9 @@ struct ToolTable {
 // Parameters back to the defaults of `entry` and state words to zero: on every selection.
 void reset_tool_state(const ToolEntry& entry, ToolState& state) noexcept;
 
-// Sets parameter `param_id` of `entry` when it exists and the value is in range.
+// Sets parameter `param_id` of `entry` when it exists, the value is in range and the tool's
+// params_ok accepts the resulting set at `rate_Hz`; otherwise nothing changes.
 [[nodiscard]] bool set_tool_param(const ToolEntry& entry, ToolState& state, std::uint16_t param_id,
-                                  std::int32_t value) noexcept;
+                                  std::int32_t value, std::uint32_t rate_Hz) noexcept;
 
 }  // namespace haptos::runtime

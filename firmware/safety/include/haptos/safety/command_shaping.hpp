@@ -17,7 +17,8 @@ namespace haptos::safety {
 [[nodiscard]] QTorque soft_limit_torque(const JointLimits& lim, QJointPos q_rad,
                                         QJointVel qd_rad_per_s) noexcept;
 
-// Singularity field: below the soft margin σ_s, τ_j = k (σ_s - σ) ∂σ/∂q_j, pushing σ up.
+// Singularity fields, summed over the enabled measures: below a measure's soft margin σ_s,
+// τ_j = k (σ_s - σ) ∂σ/∂q_j, pushing σ up (a gradient step on the measure).
 [[nodiscard]] JointArray<QTorque> singularity_torque(const SafetyLimits& limits,
                                                      const SingularityInput& s) noexcept;
 

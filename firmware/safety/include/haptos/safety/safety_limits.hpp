@@ -8,6 +8,7 @@
 
 #include "haptos/fx/vec.hpp"
 #include "haptos/safety/formats.hpp"
+#include "haptos/safety/singularity.hpp"
 
 namespace haptos::safety {
 
@@ -37,9 +38,12 @@ struct SafetyLimits {
 
   // Timing. Nominal sample period of the board, and the largest deviation of one measured period
   // from it before power is cut (seed 000 §6.4). The overrun budget bounds servo_step's compute
-  // time.
+  // time; it is checked only where compute time is real time: in lockstep the simulator owns the
+  // clock, the firmware's wall-clock compute time moves no deadline, and a loaded build machine
+  // must not trip a fault that no real cycle would (the Linux process clears compute_checked).
   std::uint32_t period_ns = 0;
   std::uint32_t period_jitter_max_ns = 0;
+  bool compute_checked = true;
   std::uint32_t compute_max_ns = 0;
 
   // Communication watchdog: the number of consecutive cycles without a fresh SensorFrame that is
@@ -55,12 +59,13 @@ struct SafetyLimits {
   fx::Vec<3, QForceN> ft_force_max_N{};
   fx::Vec<3, QMomentNm> ft_torque_max_Nm{};
 
-  // Singularity proximity: a repelling field below the soft margin, a fault below the hard one.
-  QSingularity singularity_soft{};
-  QSingularity singularity_hard{};
-  QSingularityGain singularity_gain_Nm{};
+  // Singularity proximity, per measure (SingularityMeasureId): a repelling field below the soft
+  // margin, a fault below the hard one. Only measures the caller enables are checked.
+  std::array<SingularityLimit, kSingularityMeasures> singularity{};
 
-  // Workspace box of the tool point in the base frame: fault outside.
+  // Workspace box of the tool point in the base frame: fault outside (when checked and the caller
+  // knows the tool point).
+  bool workspace_checked = false;
   fx::Vec<3, QPos> workspace_min_m{};
   fx::Vec<3, QPos> workspace_max_m{};
 };

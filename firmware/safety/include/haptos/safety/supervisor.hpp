@@ -23,6 +23,7 @@
 #include "haptos/safety/fault_codes.hpp"
 #include "haptos/safety/formats.hpp"
 #include "haptos/safety/safety_limits.hpp"
+#include "haptos/safety/singularity.hpp"
 #include "haptos/wire/command_frame.hpp"
 #include "haptos/wire/sensor_frame.hpp"
 
@@ -38,15 +39,6 @@ enum class SafetyState : std::uint8_t {
 };
 
 enum class Request : std::uint8_t { kNone, kArm, kDisarm, kSafeStop, kReset };
-
-// A measure of the distance to a singular configuration that the caller computes for its robot
-// (e.g. |q5| of the PUMA wrist, wrist_singularity below), and its gradient per joint, rad⁻¹ (or
-// 1 for a measure in rad).
-struct SingularityInput {
-  bool enabled = false;
-  QSingularity value{};
-  JointArray<QSingularity> gradient_per_rad{};
-};
 
 // What the supervisor sees of one cycle.
 struct SupervisorInput {
@@ -65,7 +57,7 @@ struct SupervisorInput {
   JointArray<QJointPos> q_step_rad{};  // q - q at the last fresh sample (encoder plausibility)
   fx::Vec<3, QForceN> force_sensor_N{};     // unfiltered: the gauges see the raw load
   fx::Vec<3, QMomentNm> torque_sensor_Nm{};
-  SingularityInput singularity{};
+  SingularityInput singularity{};  // the caller's measures (singularity.hpp)
   bool workspace_checked = false;
   fx::Vec<3, QPos> p_base_tool_m{};
 };
@@ -91,10 +83,5 @@ void supervisor_request(SupervisorData& data, Request request, std::uint32_t res
 // tau_tool_Nm is the virtual tool's command; cmd.n_joints is set from the limits.
 void supervisor_step(const SafetyLimits& limits, SupervisorData& data, const SupervisorInput& in,
                      const JointArray<QTorque>& tau_tool_Nm, wire::CommandFrame& cmd) noexcept;
-
-// The PUMA wrist singularity measure |q_j| with its gradient sign(q_j) (seed 000 §6.4: impedance
-// fields keep the robot away from singular configurations).
-[[nodiscard]] SingularityInput wrist_singularity(const JointArray<QJointPos>& q_rad,
-                                                 std::size_t joint) noexcept;
 
 }  // namespace haptos::safety

@@ -1,0 +1,165 @@
+#include "operator_setup.hpp"
+
+#include <stdexcept>
+
+#include "fault_injector.hpp"
+#include "haptos/plant/plant_step.hpp"
+#include "haptos/wire/sensor_frame.hpp"
+
+namespace haptos::simboard {
+namespace {
+
+// Two waypoints of the operator's path may not share a time; a pull segment that starts where
+// the previous one ended gets its first waypoint this much later (far below one servo period).
+constexpr double kWaypointNudge_s = 1.0e-6;
+
+Eigen::Vector3d vec(const scenario::Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 arr(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+hand::OperatorScript make_script(const scenario::Scenario& s, const model::PoseD& T_start) {
+  hand::OperatorScript script;
+  script.interpolation = hand::Interpolation::kLinear;
+  script.impedance.stiffness_N_per_m = s.op.stiffness_N_per_m;
+  script.impedance.damping_N_s_per_m = s.op.damping_N_s_per_m;
+  script.default_mode = hand::HandMode::kOff;
+  for (const scenario::OperatorSegment& seg : s.op.segments) {
+    hand::HandSegment h;
+    h.t_begin_s = seg.t0_s;
+    h.t_end_s = seg.t1_s;
+    switch (seg.kind) {
+      case scenario::SegmentKind::kOff:
+        h.mode = hand::HandMode::kOff;
+        break;
+      case scenario::SegmentKind::kPull: {
+        h.mode = hand::HandMode::kSpring;
+        double t0 = seg.t0_s;
+        if (!script.path.empty() && script.path.back().t_s >= t0) {
+          t0 = script.path.back().t_s + kWaypointNudge_s;
+        }
+        script.path.push_back({t0, T_start.p + vec(seg.from_offset_m), T_start.R});
+        script.path.push_back({seg.t1_s, T_start.p + vec(seg.offset_m), T_start.R});
+        break;
+      }
+      case scenario::SegmentKind::kForce:
+        h.mode = hand::HandMode::kForce;
+        h.wrench_begin.head<3>() = vec(seg.force_N);
+        h.wrench_begin.tail<3>() = vec(seg.torque_Nm);
+        h.wrench_end = h.wrench_begin;
+        break;
+    }
+    script.segments.push_back(h);
+  }
+  for (const scenario::Interval& held : s.deadman) {
+    script.deadman_held.push_back({held.t0_s, held.t1_s});
+  }
+  return script;
+}
+
+devices::ati::AtiSensorOptions make_ati_options(const scenario::Scenario& s) {
+  devices::ati::AtiSensorOptions o;
+  o.seed = s.run.seed;
+  if (!s.sensor.noise) {
+    o.noise_sigma.setZero();
+    o.drift_sigma_per_sqrt_s.setZero();
+  }
+  if (s.sensor.noise_force_N) o.noise_sigma.head<3>().setConstant(*s.sensor.noise_force_N);
+  if (s.sensor.noise_torque_Nm) o.noise_sigma.tail<3>().setConstant(*s.sensor.noise_torque_Nm);
+  if (s.sensor.drift_force_N_per_sqrt_s) {
+    o.drift_sigma_per_sqrt_s.head<3>().setConstant(*s.sensor.drift_force_N_per_sqrt_s);
+  }
+  if (s.sensor.drift_torque_Nm_per_sqrt_s) {
+    o.drift_sigma_per_sqrt_s.tail<3>().setConstant(*s.sensor.drift_torque_Nm_per_sqrt_s);
+  }
+  o.bias.head<3>() = vec(s.sensor.bias_N);
+  o.bias.tail<3>() = vec(s.sensor.bias_Nm);
+  const double period_s = 1.0 / s.run.rate_Hz;
+  for (const ScheduledFault& f : make_fault_schedule(s).faults) {
+    if (f.event.kind != scenario::FaultKind::kFtSpike &&
+        f.event.kind != scenario::FaultKind::kFtOverload) {
+      continue;
+    }
+    devices::ati::AtiInjection inj;
+    inj.t_begin_s = static_cast<double>(f.first_step) * period_s;
+    inj.t_end_s = static_cast<double>(f.first_step + f.steps) * period_s;
+    inj.wrench_sensor.head<3>() = vec(f.event.force_N);
+    o.injections.push_back(inj);
+  }
+  return o;
+}
+
+}  // namespace
+
+Rig make_rig(const scenario::Scenario& s, const std::filesystem::path& models_dir) {
+  const std::filesystem::path drive = models_dir / (s.run.robot + ".drive.toml");
+  plant::PlantModel loaded = plant::load_plant(drive);
+  plant::PlantOptions options = loaded.options;
+  options.substeps = static_cast<int>(s.plant.substeps);
+  plant::PlantModel model = plant::make_plant_model(loaded.robot, options);
+  plant::JointVector q0(static_cast<Eigen::Index>(scenario::kPumaJoints));
+  plant::JointVector qd0(static_cast<Eigen::Index>(scenario::kPumaJoints));
+  for (std::size_t j = 0; j < scenario::kPumaJoints; ++j) {
+    q0[static_cast<Eigen::Index>(j)] = s.plant.q0_rad[j];
+    qd0[static_cast<Eigen::Index>(j)] = s.plant.qd0_rad_per_s[j];
+  }
+  plant::PlantState state = plant::make_plant_state(model, q0, qd0);
+  hand::OperatorModel hand = hand::make_operator_model(make_script(s, plant::handle_pose(state)));
+  devices::ati::AtiSensorModel ati = devices::ati::make_ati_sensor(model.robot, make_ati_options(s));
+  devices::ati::AtiSensorState ati_state = devices::ati::make_ati_state(ati);
+  return Rig{std::move(model), std::move(state), std::move(hand), std::move(ati),
+             std::move(ati_state)};
+}
+
+HandStep hand_step(Rig& rig, double t_s, double dt_s, bool forced_release) {
+  HandStep h;
+  h.wrench_base = hand::operator_wrench(rig.hand, t_s, plant::handle_pose(rig.state),
+                                        plant::handle_twist(rig.state));
+  h.deadman_held = hand::deadman_held(rig.hand, t_s) && !forced_release;
+  h.din = h.deadman_held ? wire::kDinDeadmanHeld : 0U;
+  const bool first = t_s == 0.0;
+  const devices::ati::AtiReading reading =
+      devices::ati::ati_sample(rig.ati, rig.ati_state, t_s, first ? 0.0 : dt_s, h.wrench_base,
+                               plant::handle_pose(rig.state), plant::sensor_pose(rig.state));
+  h.rdt = reading.rdt;
+  return h;
+}
+
+void update_card(const Rig& rig, sim::devices::trc::Trc004Emulator& card, std::uint64_t t_ns) {
+  sim::devices::trc::JointArray q{};
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    q[j] = rig.state.q_rad[static_cast<Eigen::Index>(j)];
+  }
+  card.set_joint_angles(q);
+  card.set_time_ns(t_ns);
+}
+
+StepSample sample_of(Rig& rig, std::uint64_t step, double t_s, const HandStep& hand) {
+  StepSample s;
+  s.step = step;
+  s.t_s = t_s;
+  for (std::size_t j = 0; j < scenario::kPumaJoints; ++j) {
+    s.q_rad[j] = rig.state.q_rad[static_cast<Eigen::Index>(j)];
+    s.qd_rad_per_s[j] = rig.state.qd_rad_per_s[static_cast<Eigen::Index>(j)];
+  }
+  s.p_handle_m = arr(plant::handle_position_m(rig.state));
+  s.v_handle_m_per_s = arr(plant::handle_twist(rig.state).head<3>());
+  s.f_hand_N = arr(hand.wrench_base.head<3>());
+  s.kinetic_energy_J = plant::kinetic_energy_J(rig.plant, rig.state);
+  s.deadman_held = hand.deadman_held;
+  return s;
+}
+
+void step_plant(Rig& rig, const sim::devices::trc::JointArray& tau_Nm, bool power_on,
+                const HandStep& hand, double dt_s) {
+  plant::PlantInput in;
+  in.tau_motor_Nm = plant::JointVector::Zero(static_cast<Eigen::Index>(scenario::kPumaJoints));
+  for (std::size_t j = 0; j < tau_Nm.size(); ++j) {
+    in.tau_motor_Nm[static_cast<Eigen::Index>(j)] = tau_Nm[j];
+  }
+  // trc.md §5: the PUMA's brakes are released with arm power and engage without it.
+  in.brake_engaged = power_on ? 0U : rig.plant.brake_mask;
+  in.F_ext = hand.wrench_base;
+  in.wrench_frame = plant::WrenchFrame::kBase;
+  static_cast<void>(plant::plant_step(rig.plant, rig.state, in, dt_s));
+}
+
+}  // namespace haptos::simboard

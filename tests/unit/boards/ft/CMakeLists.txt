@@ -1,0 +1,9 @@
+# Tests of boards/ft: RDT record codec, status mapping, the driver state machine, the Net F/T
+# client against a local UDP stand-in.
+haptos_test(ft_unit_tests
+  SOURCES rdt_record_test.cpp ft_driver_test.cpp
+  DEPS haptos_ft
+  LABELS unit)
+if(TARGET haptos_ft_netft)
+  haptos_test(ft_netft_tests SOURCES netft_client_test.cpp DEPS haptos_ft_netft LABELS unit)
+endif()
