@@ -244,9 +244,14 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
                                    static_cast<std::uint64_t>(now.tv_nsec);
       const std::uint64_t dl_ns = static_cast<std::uint64_t>(deadline.tv_sec) * kNsPerS +
                                   static_cast<std::uint64_t>(deadline.tv_nsec);
-      // A miss: the step starts more than one period after its deadline (the loop then runs
-      // without sleeping until it has caught up; the schedule never slips).
-      result.deadline_misses += now_ns > dl_ns + period_ns ? 1U : 0U;
+      // A miss: the step starts more than one period after its deadline. The schedule then
+      // rejoins the grid at now instead of catching up: each step waits for the firmware, which
+      // runs on its own 1 kHz grid, so a backlog could never drain and every later step would
+      // count as late (haptos-fw gives up overrun slots the same way).
+      if (now_ns > dl_ns + period_ns) {
+        ++result.deadline_misses;
+        deadline = now;
+      }
       if (last_start_ns != 0) {
         result.cycle_ns.push_back(static_cast<std::uint32_t>(now_ns - last_start_ns));
       }
