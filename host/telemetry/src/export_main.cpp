@@ -15,30 +15,30 @@
 
 namespace {
 
-namespace tm = haptos::telemetry;
+namespace tel = haptos::telemetry;
 namespace wire = haptos::wire;
 
 constexpr int kExitUsage = 2;
 constexpr int kExitBadFile = 1;
 
 // Every kind in the recording into its own file in dir; returns the number of tables written.
-std::size_t export_all(tm::RecordingReader& reader, const std::filesystem::path& dir) {
+std::size_t export_all(tel::RecordingReader& reader, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
   std::map<wire::FrameKind, std::ofstream> tables;
-  tm::RecordedFrame frame;
+  tel::RecordedFrame frame;
   while (reader.next(frame)) {
     auto it = tables.find(frame.frame.kind);
     if (it == tables.end()) {
       const std::filesystem::path file =
-          dir / (std::string(tm::kind_name(frame.frame.kind)) + ".csv");
+          dir / (std::string(tel::kind_name(frame.frame.kind)) + ".csv");
       std::ofstream out(file);
       if (!out) {
-        throw tm::RecordingError(file.string() + ": cannot create");
+        throw tel::RecordingError(file.string() + ": cannot create");
       }
-      out << tm::csv_header(frame.frame.kind) << '\n';
+      out << tel::csv_header(frame.frame.kind) << '\n';
       it = tables.emplace(frame.frame.kind, std::move(out)).first;
     }
-    it->second << tm::csv_row(frame) << '\n';
+    it->second << tel::csv_row(frame) << '\n';
   }
   return tables.size();
 }
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   std::string kind_text;
   std::string out_path;
   app.add_option("recording", in_path, "the .htrec file")->required();
-  app.add_option("--kind", kind_text, "one kind only: " + tm::kind_names());
+  app.add_option("--kind", kind_text, "one kind only: " + tel::kind_names());
   app.add_option(
       "--out", out_path,
       "with --kind: the CSV file (default stdout); without: the directory for <kind>.csv");
@@ -65,10 +65,10 @@ int main(int argc, char** argv) {
   }
   std::optional<wire::FrameKind> kind;
   if (!kind_text.empty()) {
-    kind = tm::kind_from_name(kind_text);
+    kind = tel::kind_from_name(kind_text);
     if (!kind) {
       std::fprintf(stderr, "haptos-export: --kind: unknown kind '%s' (known: %s)\n",
-                   kind_text.c_str(), tm::kind_names().c_str());
+                   kind_text.c_str(), tel::kind_names().c_str());
       return kExitUsage;
     }
   } else if (out_path.empty()) {
@@ -76,25 +76,25 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   try {
-    tm::RecordingReader reader(in_path);
+    tel::RecordingReader reader(in_path);
     if (!kind) {
       const std::size_t tables = export_all(reader, out_path);
       std::fprintf(stderr, "haptos-export: %zu tables in %s\n", tables, out_path.c_str());
       return 0;
     }
     if (out_path.empty()) {
-      tm::export_csv(reader, *kind, std::cout);
+      tel::export_csv(reader, *kind, std::cout);
       return std::cout.good() ? 0 : kExitBadFile;
     }
     const std::filesystem::path tmp = out_path + ".tmp";
     {
       std::ofstream out(tmp);
       if (!out) {
-        throw tm::RecordingError(tmp.string() + ": cannot create");
+        throw tel::RecordingError(tmp.string() + ": cannot create");
       }
-      tm::export_csv(reader, *kind, out);
+      tel::export_csv(reader, *kind, out);
       if (!out.flush()) {
-        throw tm::RecordingError(tmp.string() + ": write failed");
+        throw tel::RecordingError(tmp.string() + ": write failed");
       }
     }
     std::filesystem::rename(tmp, out_path);
