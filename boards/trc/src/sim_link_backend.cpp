@@ -145,12 +145,15 @@ std::uint16_t SimLinkBackend::read16(std::uint8_t offset) noexcept {
       offset == kStatusReg && (wire::snapshot_reg(view_, kStatusReg) & kStatusAdcBusy) != 0U;
   if (pending_.n_writes != 0U || adc_poll) {
     // In real time the sim board answers a mid-cycle request at its next step, up to one period
-    // away, plus its own compute: allow two periods (the only polls are at open and calibration).
+    // away, plus its own compute: allow two periods in the loop. Before the first cycle ends the
+    // board is still opening (ROBOT.C's init sequence), which is not a real-time cycle: it waits
+    // as long as lockstep does.
     const std::uint64_t period_ns = detail::kNs_per_s / config_.rate_Hz;
     constexpr std::uint64_t kMidCyclePeriods = 2;
-    if (!send_pending(wire::kPortWriteSnapshotWanted) ||
-        wait_snapshot(config_.lockstep ? kLockstepWait_ns : kMidCyclePeriods * period_ns) !=
-            Wait::kFresh) {
+    const bool opening = cycle_ == 0U;
+    const std::uint64_t wait_ns =
+        config_.lockstep || opening ? kLockstepWait_ns : kMidCyclePeriods * period_ns;
+    if (!send_pending(wire::kPortWriteSnapshotWanted) || wait_snapshot(wait_ns) != Wait::kFresh) {
       static_cast<void>(fail(IoResult::kTimeout, "no snapshot after a mid-cycle write"));
     }
   }

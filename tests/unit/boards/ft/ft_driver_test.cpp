@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 
 namespace haptos::boards::ft {
@@ -24,7 +26,9 @@ RdtRecord record(std::uint32_t seq, std::int32_t fx, std::int32_t tz, std::uint3
   r.rdt_sequence = seq;
   r.ft_sequence = seq * 4;
   r.status = status;
-  r.force_counts = {fx, -fx, 2 * fx};
+  // fz = 2 fx, computed wide: tests pass fx up to INT32_MAX to reach saturation.
+  r.force_counts = {fx, -fx, static_cast<std::int32_t>(std::clamp<std::int64_t>(
+                                 2 * std::int64_t{fx}, INT32_MIN, INT32_MAX))};
   r.torque_counts = {0, tz, tz};
   return r;
 }
