@@ -63,7 +63,8 @@ function(haptos_test name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
-  add_executable(${name} ${A_SOURCES})
+  # tests/support/private_tmpdir.cpp: a temporary directory per test process (TEST_TMPDIR, TMPDIR).
+  add_executable(${name} ${A_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/private_tmpdir.cpp)
   _haptos_common(${name})
   target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
