@@ -6,3 +6,7 @@ haptos_firmware_library(haptos_tools
     src/wall_tool.cpp
   DEPS haptos_runtime haptos_robot haptos::shared)
 target_include_directories(haptos_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# One folder per tool beyond gravity and wall: the PUMA torus and shift pattern, the dumbbell, the
+# UR5e coupling, the PHANToM tools.
+haptos_add_present_subdirectories(torus shift dumbbell coupling phantom)

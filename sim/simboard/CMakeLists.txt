@@ -8,6 +8,7 @@ haptos_host_library(haptos_simboard_checks
     src/expectations.cpp
     src/fault_injector.cpp
     src/outputs.cpp
+    src/tool_checks.cpp
   DEPS haptos_sim_scenario haptos_tools haptos_safety)
 target_include_directories(haptos_simboard_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 

@@ -127,8 +127,13 @@ void servo_step(const ServoModel& model, ServoData& data, const wire::SensorFram
 
   data.tau_tool_Nm = JointArray<QTorque>{};
   if (const ToolEntry* tool = active_tool(model, data); tool != nullptr) {
-    const ToolInput in{data.cycle, &data.estimator, sensor.ft_status, model.robot,
-                       model.robot != nullptr ? &data.robot : nullptr, model.estimator.rate_Hz};
+    const ToolInput in{data.cycle,
+                       &data.estimator,
+                       sensor.ft_status,
+                       model.robot,
+                       model.robot != nullptr ? &data.robot : nullptr,
+                       model.estimator.rate_Hz,
+                       safety::torque_enabled(data.supervisor.state)};
     tool->step(in, data.tool, data.tau_tool_Nm);
   }
 

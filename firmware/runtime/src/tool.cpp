@@ -12,7 +12,10 @@ std::size_t find_tool(const ToolTable& table, std::uint16_t id) noexcept {
 }
 
 void reset_tool_state(const ToolEntry& entry, ToolState& state) noexcept {
-  state = ToolState{};
+  // In place: a ToolState temporary would put the whole memory block on the stack.
+  state.params.fill(0);
+  state.words.fill(0);
+  state.memory.fill(0);
   for (std::size_t i = 0; i < kMaxToolParams; ++i) {
     if (i >= entry.n_params) {
       break;

@@ -60,6 +60,23 @@ void read_expect(const TableReader& root, Scenario& s) {
     }
     e.wall = read_wall(TableReader(*wall, root.file(), "expect.wall"));
   }
+  if (const toml::table* tool = t.table("tool", false)) {
+    for (const auto& [key, node] : *tool) {
+      ToolExpectValue v;
+      v.key = std::string(key.str());
+      v.line = static_cast<int>(node.source().begin.line);
+      v.column = static_cast<int>(node.source().begin.column);
+      if (const auto b = node.value_exact<bool>()) {
+        v.value = *b ? 1.0 : 0.0;
+      } else if (const auto d = node.value<double>(); d && (node.is_integer() || node.is_floating_point())) {
+        v.value = *d;
+      } else {
+        TableReader(*tool, root.file(), "expect.tool")
+            .fail(v.key, "expected a number or true/false, got " + type_name(node), &node);
+      }
+      e.tool.push_back(v);
+    }
+  }
   e.no_fault = t.boolean("no_fault", false);
   if (t.has("fault")) {
     const std::string name = t.string("fault");

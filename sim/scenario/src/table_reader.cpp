@@ -19,6 +19,13 @@ std::string_view first_word(std::string_view key) {
 // A word this short ("t", "q") says too little to guess the intended key from.
 constexpr std::size_t kMinSuggestWord_chars = 3;
 
+
+std::string range_text(double min, double max) {
+  return "[" + format_number(min) + ", " + format_number(max) + "]";
+}
+
+}  // namespace
+
 std::string type_name(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::table: return "a table";
@@ -34,12 +41,6 @@ std::string type_name(const toml::node& node) {
   }
   return "nothing";
 }
-
-std::string range_text(double min, double max) {
-  return "[" + format_number(min) + ", " + format_number(max) + "]";
-}
-
-}  // namespace
 
 std::string format_number(double value) {
   constexpr int kMaxDigits = 17;  // enough for any double to round-trip

@@ -76,6 +76,9 @@ class TableReader {
   mutable std::vector<std::string> expected_;
 };
 
+// "a table", "an integer", ... for error messages.
+[[nodiscard]] std::string type_name(const toml::node& node);
+
 // `file:line:col: ` for a node (the table's start when the node has no source region).
 [[nodiscard]] std::string where(const std::string& file, const toml::node* at);
 

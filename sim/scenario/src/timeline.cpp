@@ -22,9 +22,58 @@ constexpr std::int64_t kMaxFaultCount = 100000;
 constexpr std::int64_t kMaxGlitch_counts = 1'000'000;
 constexpr std::int64_t kMaxDelay_us = 1'000'000;
 constexpr std::uint32_t kAllFaults = 0xFFFFFFFFU;
+constexpr double kMaxPathCoordinate_m = 3.0;  // a base-frame point within any shipped arm's reach
+constexpr std::size_t kPathPointValues = 4;   // [t_s, x_m, y_m, z_m]
+constexpr std::size_t kMaxPathPoints = 100000;
 
 std::string item(std::string_view section, std::size_t index) {
   return std::string(section) + "[" + std::to_string(index) + "]";
+}
+
+// points = [[t_s, x_m, y_m, z_m], ...]: strictly increasing times inside [t0_s, t1_s].
+std::vector<PathPoint> read_path_points(const TableReader& g, double t0_s, double t1_s) {
+  const toml::node* node = g.node("points");
+  const toml::array* rows = node != nullptr ? node->as_array() : nullptr;
+  if (rows == nullptr || rows->empty()) {
+    g.fail("points", "a path needs points = [[t_s, x_m, y_m, z_m], ...] (at least two)", node);
+  }
+  if (rows->size() < 2 || rows->size() > kMaxPathPoints) {
+    g.fail("points", "has " + std::to_string(rows->size()) + " points; a path needs 2.." +
+                         std::to_string(kMaxPathPoints), node);
+  }
+  std::vector<PathPoint> points;
+  points.reserve(rows->size());
+  for (const toml::node& row_node : *rows) {
+    const toml::array* row = row_node.as_array();
+    if (row == nullptr || row->size() != kPathPointValues) {
+      g.fail("points", "each point is [t_s, x_m, y_m, z_m]", &row_node);
+    }
+    std::array<double, kPathPointValues> v{};
+    for (std::size_t i = 0; i < kPathPointValues; ++i) {
+      const toml::node* element = row->get(i);
+      if (element == nullptr || !element->is_number()) {
+        g.fail("points", "expected a number in each point", element != nullptr ? element : &row_node);
+      }
+      v[i] = element->value<double>().value_or(0.0);
+    }
+    if (v[0] < t0_s || v[0] > t1_s) {
+      g.fail("points", "time " + format_number(v[0]) + " s lies outside the segment [" +
+                           format_number(t0_s) + ", " + format_number(t1_s) + "] s", &row_node);
+    }
+    if (!points.empty() && v[0] <= points.back().t_s) {
+      g.fail("points", "times must increase (" + format_number(v[0]) + " s after " +
+                           format_number(points.back().t_s) + " s)", &row_node);
+    }
+    for (std::size_t i = 1; i < kPathPointValues; ++i) {
+      if (!std::isfinite(v[i]) || std::abs(v[i]) > kMaxPathCoordinate_m) {
+        g.fail("points", "coordinate " + format_number(v[i]) + " m is outside [-" +
+                             format_number(kMaxPathCoordinate_m) + ", " +
+                             format_number(kMaxPathCoordinate_m) + "] m", &row_node);
+      }
+    }
+    points.push_back({v[0], {v[1], v[2], v[3]}});
+  }
+  return points;
 }
 
 void need_order(const TableReader& t, std::string_view key, double t_s, double previous_s,
@@ -70,8 +119,14 @@ void read_operator(const TableReader& root, Scenario& s) {
       seg.kind = SegmentKind::kForce;
       seg.force_N = g.numbers<3>("force_N", -kMaxHandForce_N, kMaxHandForce_N);
       seg.torque_Nm = g.numbers<3>("torque_Nm", -kMaxHandTorque_Nm, kMaxHandTorque_Nm, Vec3{});
+    } else if (kind == "path") {
+      seg.kind = SegmentKind::kPath;
+      seg.points = read_path_points(g, seg.t0_s, seg.t1_s);
+      seg.force_N = g.numbers<3>("force_N", -kMaxHandForce_N, kMaxHandForce_N, Vec3{});
+      seg.torque_Nm = g.numbers<3>("torque_Nm", -kMaxHandTorque_Nm, kMaxHandTorque_Nm, Vec3{});
     } else {
-      g.fail("kind", "'" + kind + "' is not a segment kind (off, pull, force)", g.node("kind"));
+      g.fail("kind", "'" + kind + "' is not a segment kind (off, pull, force, path)",
+             g.node("kind"));
     }
     g.finish();
     s.op.segments.push_back(seg);

@@ -9,6 +9,7 @@
 #include "haptos/safety/fault_codes.hpp"
 #include "haptos/scenario/parse.hpp"
 #include "haptos/tools/wall_tool.hpp"
+#include "tool_checks.hpp"
 
 namespace haptos::simboard {
 namespace {
@@ -33,12 +34,6 @@ std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-CheckResult bound(const std::string& name, double measured, double limit, const std::string& unit) {
-  CheckResult r{name, measured <= limit, measured, limit, unit, ""};
-  r.detail = num(measured) + " " + unit + (r.pass ? " <= " : " > ") + num(limit) + " " + unit;
-  return r;
 }
 
 const TelemetrySample* telemetry_at_step(const RunTrace& trace, std::int64_t step) {
@@ -328,6 +323,11 @@ std::vector<CheckResult> evaluate_expectations(const scenario::Scenario& s,
     const double n = static_cast<double>(trace.telemetry.size());
     out.push_back({"min_cycles", n >= *e.min_cycles, n, static_cast<double>(*e.min_cycles),
                    "frames", std::to_string(trace.telemetry.size()) + " telemetry frames"});
+  }
+  if (!e.tool.empty()) {
+    if (const ToolChecker* checker = find_tool_checker(s.tool.name); checker != nullptr) {
+      checker->check(s, trace, out);
+    }
   }
   return out;
 }

@@ -14,6 +14,7 @@
 #include "haptos/telemetry/recording.hpp"
 #include "outputs.hpp"
 #include "run.hpp"
+#include "tool_checks.hpp"
 
 namespace {
 
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
   try {
     s = scenario::load_scenario(scenario_path);
     static_cast<void>(simboard::resolve_tool_params(s));
+    simboard::validate_tool_expect(s);
   } catch (const scenario::ScenarioError& e) {
     std::fprintf(stderr, "haptos-simboard: %s\n", e.what());
     return kExitUsage;

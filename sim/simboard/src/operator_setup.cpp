@@ -46,6 +46,21 @@ hand::OperatorScript make_script(const scenario::Scenario& s, const model::PoseD
         h.wrench_begin.tail<3>() = vec(seg.torque_Nm);
         h.wrench_end = h.wrench_begin;
         break;
+      case scenario::SegmentKind::kPath: {
+        h.wrench_begin.head<3>() = vec(seg.force_N);
+        h.wrench_begin.tail<3>() = vec(seg.torque_Nm);
+        h.wrench_end = h.wrench_begin;
+        h.mode = h.wrench_begin.isZero() ? hand::HandMode::kSpring
+                                         : hand::HandMode::kSpringAndForce;
+        for (const scenario::PathPoint& point : seg.points) {
+          double t = point.t_s;
+          if (!script.path.empty() && script.path.back().t_s >= t) {
+            t = script.path.back().t_s + kWaypointNudge_s;
+          }
+          script.path.push_back({t, vec(point.p_base_m), T_start.R});
+        }
+        break;
+      }
     }
     script.segments.push_back(h);
   }
@@ -141,8 +156,14 @@ StepSample sample_of(Rig& rig, std::uint64_t step, double t_s, const HandStep& h
     s.qd_rad_per_s[j] = rig.state.qd_rad_per_s[static_cast<Eigen::Index>(j)];
   }
   s.p_handle_m = arr(plant::handle_position_m(rig.state));
+  const Eigen::Matrix3d& R = plant::handle_pose(rig.state).R;
+  for (int i = 0; i < 3; ++i) {
+    s.R_handle[static_cast<std::size_t>(i)] = arr(R.row(i).transpose());
+  }
   s.v_handle_m_per_s = arr(plant::handle_twist(rig.state).head<3>());
+  s.w_handle_rad_per_s = arr(plant::handle_twist(rig.state).tail<3>());
   s.f_hand_N = arr(hand.wrench_base.head<3>());
+  s.m_hand_Nm = arr(hand.wrench_base.tail<3>());
   s.kinetic_energy_J = plant::kinetic_energy_J(rig.plant, rig.state);
   s.deadman_held = hand.deadman_held;
   return s;

@@ -27,6 +27,7 @@ namespace link = boards::sim_link;
 namespace trc = sim::devices::trc;
 
 constexpr std::uint64_t kNsPerS = 1'000'000'000;
+constexpr double kNmPerUNm = 1.0e-6;  // telemetry torques are µN·m
 constexpr std::uint32_t kLoopbackIpv4 = 0x7F000001U;
 // Wall-clock bounds of the lockstep handshakes: generous, a loaded 2-core CI machine is slow.
 constexpr std::chrono::seconds kFirmwareStartTimeout{10};
@@ -106,6 +107,11 @@ void drain_telemetry(link::UdpSocket& sock, std::uint64_t wait_ns, std::uint64_t
       s.compute_ns = t.compute_ns;
       for (const std::int32_t tau : t.tau_cmd_uNm) {
         s.tau_zero = s.tau_zero && tau == 0;
+      }
+      s.tool_id = t.tool_id;
+      s.tool_state = t.tool_state;
+      for (std::size_t j = 0; j < s.tau_cmd_Nm.size() && j < t.tau_cmd_uNm.size(); ++j) {
+        s.tau_cmd_Nm[j] = t.tau_cmd_uNm[j] * kNmPerUNm;
       }
       trace.telemetry.push_back(s);
     } else if (frame.kind == wire::FrameKind::kEvent) {

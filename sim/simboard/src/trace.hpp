@@ -9,11 +9,13 @@
 #include <vector>
 
 #include "haptos/scenario/scenario.hpp"
+#include "haptos/wire/telemetry_frame.hpp"
 
 namespace haptos::simboard {
 
 using Vec3 = std::array<double, 3>;
 using Joints = std::array<double, scenario::kPumaJoints>;
+using Mat3 = std::array<Vec3, 3>;  // row-major: R[i][j]
 
 struct StepSample {
   std::uint64_t step = 0;
@@ -22,8 +24,11 @@ struct StepSample {
   Joints qd_rad_per_s{};
   Joints tau_dac_Nm{};         // what the card's DACs command after this step's writes
   Vec3 p_handle_m{};           // handle origin, base axes (plant truth)
+  Mat3 R_handle{};             // handle orientation in the base (plant truth)
   Vec3 v_handle_m_per_s{};
+  Vec3 w_handle_rad_per_s{};   // handle angular velocity, base axes
   Vec3 f_hand_N{};             // force the hand applies on the handle, base axes
+  Vec3 m_hand_Nm{};            // moment the hand applies about the handle origin, base axes
   double kinetic_energy_J = 0.0;
   bool power_on = false;       // card STATUS power bit after the writes
   bool watchdog_tripped = false;
@@ -41,6 +46,9 @@ struct TelemetrySample {
   std::uint8_t safety_state = 0;
   bool tau_zero = true;           // every tau_cmd entry zero
   std::uint32_t compute_ns = 0;
+  std::uint16_t tool_id = 0;
+  std::array<std::int32_t, wire::kToolStateWords> tool_state{};  // units: the tool's docs
+  Joints tau_cmd_Nm{};            // commanded joint torque after safety
 };
 
 struct EventSample {

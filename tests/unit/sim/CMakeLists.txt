@@ -1,2 +1,2 @@
 add_subdirectory(model)
-haptos_add_present_subdirectories(plant operator devices scenario simboard)
+haptos_add_present_subdirectories(plant operator devices twins scenario simboard)

@@ -14,3 +14,5 @@ if(HAPTOS_PLATFORM STREQUAL "host")
   target_compile_definitions(tools_twin_test PRIVATE
     HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
 endif()
+
+haptos_add_present_subdirectories(torus shift dumbbell coupling phantom)

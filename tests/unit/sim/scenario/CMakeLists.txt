@@ -1,5 +1,5 @@
 haptos_test(scenario_parse_test
-  SOURCES scenario_parse_test.cpp shipped_scenarios_test.cpp
+  SOURCES scenario_parse_test.cpp scenario_path_test.cpp shipped_scenarios_test.cpp
   DEPS haptos::haptos_sim_scenario
   LABELS unit)
 target_compile_definitions(scenario_parse_test PRIVATE

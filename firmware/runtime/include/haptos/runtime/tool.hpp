@@ -10,6 +10,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <new>
+#include <type_traits>
 
 #include "haptos/robot/robot_data.hpp"
 #include "haptos/robot/robot_model.hpp"
@@ -45,13 +47,35 @@ struct ToolInput {
   const robot::RobotModel* robot = nullptr;  // null: the tool has no robot (idle works without)
   robot::RobotData* robot_data = nullptr;    // non-null exactly when robot is
   std::uint32_t rate_Hz = 0;                 // the servo rate, 1 / T
+  // The supervisor passes torque this cycle (armed or active). While it is false whatever the tool
+  // commands is discarded: a tool with its own dynamics (a virtual object the hand moves) follows
+  // the measured handle instead of integrating forces nobody feels.
+  bool torque_on = false;
 };
+
+// Bytes of private, persistent state per tool (a virtual mechanism's own state, filters): zeroed on
+// every selection like the state words, never sent. tool_memory<T> views it as the tool's struct.
+inline constexpr std::size_t kToolMemoryBytes = 8192;
 
 // What a tool owns: its parameter values (index = position in its table) and its state words.
 struct ToolState {
   std::array<std::int32_t, kMaxToolParams> params{};
   std::array<std::int32_t, wire::kToolStateWords> words{};
+  alignas(8) std::array<unsigned char, kToolMemoryBytes> memory{};
 };
+
+// The tool's private state as its own struct T. T must be trivially copyable and default
+// constructible with all-zero bytes meaning "just selected" (the tool initialises itself when it
+// sees that, e.g. from a zero `initialized` flag). An array of unsigned char provides storage for
+// implicit-lifetime types, so viewing it as T is defined.
+template <class T>
+[[nodiscard]] T& tool_memory(ToolState& state) noexcept {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_default_constructible_v<T>,
+                "tool memory holds plain data");
+  static_assert(sizeof(T) <= kToolMemoryBytes, "tool state exceeds kToolMemoryBytes");
+  static_assert(alignof(T) <= 8, "tool state alignment exceeds the block's");
+  return *std::launder(reinterpret_cast<T*>(state.memory.data()));
+}
 
 // The one signature every tool implements. tau_Nm arrives zeroed; the tool fills n_joints entries.
 using ToolStepFn = void (*)(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm);

@@ -38,6 +38,11 @@ enum class SafetyState : std::uint8_t {
   kSafeStop = 5,
 };
 
+// The states in which the supervisor passes the tool's torque (ramped in while armed).
+[[nodiscard]] constexpr bool torque_enabled(SafetyState state) noexcept {
+  return state == SafetyState::kArmed || state == SafetyState::kActive;
+}
+
 enum class Request : std::uint8_t { kNone, kArm, kDisarm, kSafeStop, kReset };
 
 // What the supervisor sees of one cycle.

@@ -66,6 +66,13 @@ enum class SegmentKind : std::uint8_t {
   kOff,    // hand off the handle: no force
   kPull,   // spring-damper toward a reference moving linearly from_offset_m → offset_m
   kForce,  // a scripted wrench on the handle
+  kPath,   // spring-damper toward a reference through absolute points (plus an optional wrench)
+};
+
+// One point of a path segment: the hand's spring reference at time t_s, base frame, metres.
+struct PathPoint {
+  double t_s = 0.0;
+  Vec3 p_base_m{};
 };
 
 struct OperatorSegment {
@@ -74,8 +81,9 @@ struct OperatorSegment {
   SegmentKind kind = SegmentKind::kOff;
   Vec3 from_offset_m{};  // pull: reference at t0, from the handle's start position
   Vec3 offset_m{};       // pull: reference at t1
-  Vec3 force_N{};        // force
-  Vec3 torque_Nm{};      // force
+  Vec3 force_N{};        // force; path: added to the spring (zero: none)
+  Vec3 torque_Nm{};      // force; path: added to the spring
+  std::vector<PathPoint> points;  // path: strictly increasing t_s within [t0_s, t1_s]
   int line = 0;
 };
 
@@ -134,6 +142,13 @@ struct WallExpect {
   double tolerance_percent = 5.0;
 };
 
+struct ToolExpectValue {
+  std::string key;
+  double value = 0.0;
+  int line = 0;
+  int column = 0;
+};
+
 struct Expectations {
   double window_t0_s = 0.0;                   // metrics over [window_t0_s, window_t1_s]
   std::optional<double> window_t1_s;          // default: the end of the run
@@ -152,6 +167,9 @@ struct Expectations {
   std::optional<double> card_watchdog_within_ms;
   bool zero_torque_on_release = false;        // torque zero + amps off the cycle the switch opens
   std::optional<std::uint32_t> min_cycles;    // telemetry frames the run must produce
+  // [expect.tool]: key = number checks of the tool's own checker (sim/simboard tool_checks.hpp),
+  // which knows the keys; the parser only requires numbers (true/false read as 1/0).
+  std::vector<ToolExpectValue> tool;
 };
 
 struct OutputSpec {
@@ -171,5 +189,15 @@ struct Scenario {
   Expectations expect;
   OutputSpec output;
 };
+
+// The value of [expect.tool] key `key`, or nothing when the scenario does not set it.
+[[nodiscard]] inline std::optional<double> tool_expect(const Scenario& s, const std::string& key) {
+  for (const ToolExpectValue& v : s.expect.tool) {
+    if (v.key == key) {
+      return v.value;
+    }
+  }
+  return std::nullopt;
+}
 
 }  // namespace haptos::scenario
