@@ -10,5 +10,5 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   haptos_host_library(haptos_trc
     SOURCES src/dev_port_backend.cpp src/dev_mem_backend.cpp src/sim_link_backend.cpp
             src/factory.cpp
-    DEPS haptos_trc_core)
+    DEPS haptos_trc_core haptos_sim_link)
 endif()

@@ -3,11 +3,8 @@
 #include "haptos/boards/trc/sim_link_backend.hpp"
 
 #include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
+#include "haptos/boards/sim_link/udp.hpp"
 #include "haptos/boards/trc/registers.hpp"
 #include "haptos/boards/trc/trc_board.hpp"
 #include "haptos/wire/frame_codec.hpp"
@@ -16,8 +13,7 @@
 namespace haptos::boards::trc {
 namespace {
 
-constexpr std::uint64_t kNs_per_ms = 1000000ULL;
-constexpr std::size_t kRxBuffer_B = 512;  // larger than any frame: oversize datagrams are rejected
+using sim_link::UdpResult;
 
 }  // namespace
 
@@ -39,18 +35,18 @@ IoResult SimLinkBackend::fail(IoResult result, const char* what) noexcept {
 }
 
 IoResult SimLinkBackend::open() noexcept {
-  if (fd_ >= 0) {
+  if (sock_.fd >= 0) {
     return IoResult::kOk;
   }
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(config_.udp_port);
-  if (inet_pton(AF_INET, config_.host, &addr.sin_addr) != 1 || config_.udp_port == 0) {
+  in_addr ip{};
+  if (inet_pton(AF_INET, config_.host, &ip) != 1 || config_.udp_port == 0) {
     return fail(IoResult::kError, "bad address");
   }
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (fd_ < 0 || ::connect(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
-    return fail(IoResult::kError, std::strerror(errno));
+  sim_link::UdpAddress peer{};
+  peer.ipv4 = ntohl(ip.s_addr);
+  peer.port = config_.udp_port;
+  if (sim_link::udp_connect(sock_, peer) != UdpResult::kOk) {
+    return fail(IoResult::kError, sock_.error.c_str());
   }
   failed_ = false;
   pending_ = wire::PortWriteFrame{};
@@ -73,7 +69,7 @@ bool SimLinkBackend::send_pending(std::uint8_t flags) noexcept {
   std::uint8_t buf[wire::kFrameSize_B<wire::PortWriteFrame>];
   const std::size_t n = wire::encode(pending_, buf, sizeof buf);
   pending_ = wire::PortWriteFrame{};
-  return n != 0 && fd_ >= 0 && ::send(fd_, buf, n, 0) == static_cast<ssize_t>(n);
+  return n != 0 && sim_link::udp_send(sock_, buf, n) == UdpResult::kOk;
 }
 
 SimLinkBackend::Wait SimLinkBackend::wait_snapshot(std::uint64_t timeout_ns) noexcept {
@@ -83,25 +79,19 @@ SimLinkBackend::Wait SimLinkBackend::wait_snapshot(std::uint64_t timeout_ns) noe
     if (now >= deadline) {
       return Wait::kTimeout;
     }
-    pollfd p{fd_, POLLIN, 0};
-    const int ms = static_cast<int>((deadline - now + kNs_per_ms - 1) / kNs_per_ms);
-    const int ready = ::poll(&p, 1, ms);
-    if (ready < 0 && errno != EINTR) {
+    // One datagram (or a refused send's error report, which udp_recv turns into kTimeout: the
+    // loop then waits out the rest of the deadline for the sim board).
+    std::array<std::uint8_t, sim_link::kRecvBuffer_B> buf{};
+    std::size_t n = 0;
+    const UdpResult got = sim_link::udp_recv(sock_, buf.data(), buf.size(), deadline - now, n);
+    if (got == UdpResult::kError) {
       return Wait::kClosed;
     }
-    if (ready <= 0) {
-      continue;
-    }
-    std::uint8_t buf[kRxBuffer_B];
-    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-    if (n < 0) {
-      if (errno == ECONNREFUSED) {
-        return Wait::kClosed;  // the sim board's port is gone
-      }
+    if (got != UdpResult::kOk) {
       continue;
     }
     wire::PortSnapshotFrame frame{};
-    if (wire::decode(buf, static_cast<std::size_t>(n), frame) != wire::DecodeReason::kOk) {
+    if (wire::decode(buf.data(), n, frame) != wire::DecodeReason::kOk) {
       ++rejected_;
       return Wait::kRejected;
     }
@@ -116,7 +106,7 @@ SimLinkBackend::Wait SimLinkBackend::wait_snapshot(std::uint64_t timeout_ns) noe
 
 IoResult SimLinkBackend::begin_cycle() noexcept {
   failed_ = false;
-  if (fd_ < 0) {
+  if (sock_.fd < 0) {
     return fail(IoResult::kError, "not open");
   }
   if (pending_.n_writes != 0U && !send_pending(0)) {
@@ -133,7 +123,7 @@ IoResult SimLinkBackend::begin_cycle() noexcept {
       return config_.lockstep ? fail(IoResult::kClosed, "no snapshot for 2 s in lockstep")
                               : IoResult::kTimeout;
     case Wait::kClosed:
-      return fail(IoResult::kClosed, "connection refused");
+      return fail(IoResult::kClosed, sock_.error.c_str());
   }
   return IoResult::kError;
 }
@@ -176,12 +166,11 @@ IoResult SimLinkBackend::end_cycle() noexcept {
 }
 
 void SimLinkBackend::close() noexcept {
-  if (fd_ >= 0) {
+  if (sock_.fd >= 0) {
     if (pending_.n_writes != 0U) {
       static_cast<void>(send_pending(0));
     }
-    ::close(fd_);
-    fd_ = -1;
+    sim_link::udp_close(sock_);
   }
 }
 

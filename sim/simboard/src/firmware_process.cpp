@@ -1,10 +1,7 @@
 #include "firmware_process.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,10 +11,13 @@
 
 extern char** environ;
 
+#include "haptos/boards/sim_link/udp.hpp"
+
 namespace haptos::simboard {
 namespace {
 
 constexpr int kSignalExitBase = 128;
+constexpr std::uint32_t kLoopbackIpv4 = 0x7F000001U;  // 127.0.0.1, host order
 
 int decode_status(int raw) {
   if (WIFEXITED(raw)) {
@@ -89,24 +89,17 @@ int FirmwareProcess::kill_and_wait() {
 }
 
 std::uint16_t pick_free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  if (fd < 0) {
-    throw std::runtime_error(std::string("cannot open a UDP socket: ") + std::strerror(errno));
-  }
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  addr.sin_port = 0;
-  socklen_t len = sizeof addr;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 ||
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
-    const int err = errno;
-    ::close(fd);
+  // Bind an ephemeral loopback port, note it, let it go: haptos-fw binds it for its control input.
+  boards::sim_link::UdpAddress local{};
+  local.ipv4 = kLoopbackIpv4;
+  boards::sim_link::UdpSocket sock{};
+  if (boards::sim_link::udp_bind(sock, local) != boards::sim_link::UdpResult::kOk) {
     throw std::runtime_error(std::string("cannot bind a UDP port on 127.0.0.1: ") +
-                             std::strerror(err));
+                             sock.error.c_str());
   }
-  ::close(fd);
-  return ntohs(addr.sin_port);
+  const std::uint16_t port = sock.local.port;
+  boards::sim_link::udp_close(sock);
+  return port;
 }
 
 }  // namespace haptos::simboard

@@ -1,14 +1,7 @@
 // SimLinkServer and the lockstep step exchange (see sim_link_server.hpp).
 #include "haptos/sim/devices/trc/sim_link_server.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -17,11 +10,12 @@
 namespace haptos::sim::devices::trc {
 namespace {
 
-constexpr std::size_t kRxBuffer_B = 512;
-static_assert(sizeof(sockaddr_in) <= 16);
+namespace link = boards::sim_link;
 
-std::runtime_error sys_error(const char* what) {
-  return std::runtime_error(std::string("trc sim link: ") + what + ": " + std::strerror(errno));
+constexpr std::uint32_t kLoopbackIpv4 = 0x7F000001U;  // 127.0.0.1, host order
+
+std::runtime_error link_error(const link::UdpSocket& sock) {
+  return std::runtime_error(std::string("trc sim link: ") + sock.error.c_str());
 }
 
 wire::PortSnapshotFrame make_snapshot(Trc004Emulator& emulator, const StepInputs& in, bool first) {
@@ -61,28 +55,16 @@ StepResult serve_writes(Trc004Emulator& emulator, SimLinkServer& server, const S
 }  // namespace
 
 SimLinkServer::SimLinkServer() {
-  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  if (fd_ < 0) {
-    throw sys_error("socket");
+  link::UdpAddress local{};
+  local.ipv4 = kLoopbackIpv4;
+  if (link::udp_bind(sock_, local) != link::UdpResult::kOk) {
+    throw link_error(sock_);
   }
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = 0;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0 ||
-      ::getsockname(fd_, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
-    const auto e = sys_error("bind 127.0.0.1:0");
-    ::close(fd_);
-    throw e;
-  }
-  port_ = ntohs(addr.sin_port);
+  port_ = sock_.local.port;
 }
 
 SimLinkServer::~SimLinkServer() {
-  if (fd_ >= 0) {
-    ::close(fd_);
-  }
+  link::udp_close(sock_);
 }
 
 bool SimLinkServer::send_snapshot(const wire::PortSnapshotFrame& frame, bool corrupt) {
@@ -91,49 +73,45 @@ bool SimLinkServer::send_snapshot(const wire::PortSnapshotFrame& frame, bool cor
   }
   wire::PortSnapshotFrame f = frame;
   f.seq = ++snapshot_seq_;
-  std::uint8_t buf[wire::kFrameSize_B<wire::PortSnapshotFrame>];
-  const std::size_t n = wire::encode(f, buf, sizeof buf);
+  std::array<std::uint8_t, wire::kFrameSize_B<wire::PortSnapshotFrame>> buf{};
+  const std::size_t n = wire::encode(f, buf.data(), buf.size());
   if (n == 0) {
     throw std::runtime_error("trc sim link: snapshot has out-of-range fields");
   }
   if (corrupt) {
     buf[wire::kHeader_B] ^= 0xFFU;  // after the CRC was computed: the decoder rejects it
   }
-  sockaddr_in peer{};
-  std::memcpy(&peer, peer_, sizeof peer);
-  return ::sendto(fd_, buf, n, 0, reinterpret_cast<const sockaddr*>(&peer), sizeof peer) ==
-         static_cast<ssize_t>(n);
+  return link::udp_send(sock_, buf.data(), n) == link::UdpResult::kOk;
 }
 
 bool SimLinkServer::receive_write(wire::PortWriteFrame& out, std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left = deadline - std::chrono::steady_clock::now();
     if (left.count() < 0) {
       return false;
     }
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(left.count()) + 1);
-    if (ready < 0 && errno != EINTR) {
-      throw sys_error("poll");
+    // The socket takes the sender of every datagram as its peer; only a decodable PortWrite may
+    // move it, so a stray datagram is undone.
+    const link::UdpSocket before = sock_;
+    std::array<std::uint8_t, link::kRecvBuffer_B> buf{};
+    std::size_t n = 0;
+    const link::UdpResult got = link::udp_recv(
+        sock_, buf.data(), buf.size(), static_cast<std::uint64_t>(left.count()) + 1U, n);
+    if (got == link::UdpResult::kError) {
+      throw link_error(sock_);
     }
-    if (ready <= 0) {
-      continue;
-    }
-    std::uint8_t buf[kRxBuffer_B];
-    sockaddr_in from{};
-    socklen_t len = sizeof from;
-    const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
-    if (n < 0) {
+    if (got != link::UdpResult::kOk) {
       continue;
     }
     wire::PortWriteFrame w{};
-    if (wire::decode(buf, static_cast<std::size_t>(n), w) != wire::DecodeReason::kOk) {
+    if (wire::decode(buf.data(), n, w) != wire::DecodeReason::kOk) {
+      sock_.peer_ipv4 = before.peer_ipv4;
+      sock_.peer_port = before.peer_port;
+      sock_.has_peer = before.has_peer;
       ++rejected_;
       continue;
     }
-    std::memcpy(peer_, &from, sizeof from);
     has_peer_ = true;
     out = w;
     return true;

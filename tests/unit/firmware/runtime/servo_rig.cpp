@@ -6,8 +6,14 @@ namespace {
 constexpr double kTwoPi = 6.283185307179586;
 }
 
-void constant_tool_step(const ToolInput& /*in*/, ToolState& state,
+void constant_tool_step(const ToolInput& in, ToolState& state,
                         JointArray<QTorque>& tau_Nm) noexcept {
+  // Its private memory counts the cycles since selection; the words report that count and what
+  // the tool was told about the supervisor.
+  ConstantToolMemory& memory = tool_memory<ConstantToolMemory>(state);
+  ++memory.cycles_since_selected;
+  state.words[kWordCycles] = static_cast<std::int32_t>(memory.cycles_since_selected);
+  state.words[kWordTorqueOn] = in.torque_on ? 1 : 0;
   QTorque tau = safety::from_wire<QTorque>(state.params[0], safety::kMicroPerUnit);
   if (state.params[1] != 0) {
     tau = QTorque::max() + QTorque::max();

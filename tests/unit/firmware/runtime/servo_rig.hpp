@@ -50,6 +50,13 @@ inline constexpr std::uint16_t kParamTorque = 1;  // µN·m on every joint
 inline constexpr std::uint16_t kParamOverflow = 2;  // non-zero: the tool's sum saturates
 inline constexpr std::int32_t kParamTorqueMax_uNm = 100'000'000;
 
+// The constant tool's private state (tool_memory) and its telemetry words.
+struct ConstantToolMemory {
+  std::uint32_t cycles_since_selected = 0;
+};
+inline constexpr std::size_t kWordCycles = 0;    // cycles stepped since the tool was selected
+inline constexpr std::size_t kWordTorqueOn = 1;  // ToolInput::torque_on of this cycle
+
 void constant_tool_step(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm) noexcept;
 
 inline constexpr ToolParam kConstantToolParams[] = {

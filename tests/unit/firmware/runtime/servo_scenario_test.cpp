@@ -49,6 +49,28 @@ TEST(ServoScenario, ArmingRampsTheToolTorqueInLinearlyThenGoesActive) {
   EXPECT_NEAR(rig.cmd.tau_uNm[0], kTool_uNm, kTorqueRounding_uNm);
 }
 
+TEST(ServoScenario, ToolMemoryPersistsUntilReselectionAndTorqueOnFollowsTheSupervisor) {
+  Rig rig;
+  rig.select_tool(kConstantToolId);
+  rig.step();
+  rig.step();
+  EXPECT_EQ(rig.data.tool.words[kWordCycles], 2);
+  EXPECT_EQ(rig.data.tool.words[kWordTorqueOn], 0);  // idle: the torque is discarded
+  rig.control(wire::ControlCommand::kArm);
+  rig.step();  // the arm request is handled in this cycle; the tool ran before it
+  rig.step();
+  EXPECT_EQ(rig.state(), SafetyState::kArmed);
+  EXPECT_EQ(rig.data.tool.words[kWordTorqueOn], 1);
+  EXPECT_EQ(rig.data.tool.words[kWordCycles], 4);
+  rig.control(wire::ControlCommand::kDisarm);
+  rig.step();
+  rig.step();
+  EXPECT_EQ(rig.data.tool.words[kWordTorqueOn], 0);
+  rig.select_tool(kConstantToolId);  // re-selection zeroes the memory
+  rig.step();
+  EXPECT_EQ(rig.data.tool.words[kWordCycles], 1);
+}
+
 TEST(ServoScenario, ArmIsRefusedWithoutTheDeadman) {
   Rig rig;
   rig.deadman = false;

@@ -64,14 +64,16 @@ struct ToolState {
   alignas(8) std::array<unsigned char, kToolMemoryBytes> memory{};
 };
 
-// The tool's private state as its own struct T. T must be trivially copyable and default
-// constructible with all-zero bytes meaning "just selected" (the tool initialises itself when it
-// sees that, e.g. from a zero `initialized` flag). An array of unsigned char provides storage for
-// implicit-lifetime types, so viewing it as T is defined.
+// The tool's private state as its own struct T: a trivially copyable aggregate (default member
+// initialisers are fine — fixed-point members have them) or a trivially constructible type, whose
+// all-zero bytes mean "just selected" (the tool initialises itself when it sees that, e.g. from a
+// zero `initialized` flag; the initialisers do not run). Such types are implicit-lifetime, and an
+// array of unsigned char provides storage for them, so viewing the block as T is defined.
 template <class T>
 [[nodiscard]] T& tool_memory(ToolState& state) noexcept {
-  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_default_constructible_v<T>,
-                "tool memory holds plain data");
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T> &&
+                    (std::is_aggregate_v<T> || std::is_trivially_default_constructible_v<T>),
+                "tool memory holds plain data (a trivially copyable aggregate)");
   static_assert(sizeof(T) <= kToolMemoryBytes, "tool state exceeds kToolMemoryBytes");
   static_assert(alignof(T) <= 8, "tool state alignment exceeds the block's");
   return *std::launder(reinterpret_cast<T*>(state.memory.data()));

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 
+#include "haptos/boards/sim_link/udp.hpp"
 #include "haptos/boards/trc/dev_port_backend.hpp"
 #include "haptos/boards/trc/trc_port.hpp"
 #include "haptos/wire/port_snapshot_frame.hpp"
@@ -59,7 +60,7 @@ class SimLinkBackend final : public TrcPort {
   IoResult fail(IoResult result, const char* what) noexcept;
 
   SimLinkConfig config_;
-  int fd_ = -1;
+  sim_link::UdpSocket sock_{};
   wire::PortSnapshotFrame view_{};  // newest accepted snapshot
   wire::PortWriteFrame pending_{};
   std::uint32_t write_seq_ = 0;

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdint>
 
+#include "haptos/boards/sim_link/udp.hpp"
 #include "haptos/sim/devices/trc/trc004_emulator.hpp"
 #include "haptos/wire/port_snapshot_frame.hpp"
 #include "haptos/wire/port_write_frame.hpp"
@@ -38,10 +39,9 @@ class SimLinkServer {
   [[nodiscard]] std::uint32_t rejected_datagrams() const { return rejected_; }
 
  private:
-  int fd_ = -1;
+  boards::sim_link::UdpSocket sock_{};  // replies go to its peer: the firmware
   std::uint16_t port_ = 0;
-  bool has_peer_ = false;
-  unsigned char peer_[16] = {};  // sockaddr_in of the firmware
+  bool has_peer_ = false;  // a decodable PortWrite came (a stray datagram does not count)
   std::uint32_t snapshot_seq_ = 0;
   std::uint32_t rejected_ = 0;
 };
