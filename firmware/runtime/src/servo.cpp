@@ -1,5 +1,8 @@
 #include "haptos/runtime/servo.hpp"
 
+#include <memory>
+#include <type_traits>
+
 #include "haptos/fx/status.hpp"
 #include "haptos/fx/vec.hpp"
 #include "haptos/robot/forward_kinematics.hpp"
@@ -105,7 +108,10 @@ const ToolEntry* active_tool(const ServoModel& model, const ServoData& data) noe
 }
 
 void servo_init(const ServoModel& model, ServoData& data) noexcept {
-  data = ServoData{};
+  // Built in place: `data = ServoData{}` may make the whole block (tool memory included) a
+  // temporary on the stack first, more than an MCU image's main stack holds.
+  static_assert(std::is_trivially_destructible_v<ServoData>);
+  std::construct_at(&data);
   data.tool_index = find_tool(model.tools, model.initial_tool_id);
   if (const ToolEntry* tool = active_tool(model, data); tool != nullptr) {
     reset_tool_state(*tool, data.tool);

@@ -76,7 +76,10 @@ template <class T>
                 "tool memory holds plain data (a trivially copyable aggregate)");
   static_assert(sizeof(T) <= kToolMemoryBytes, "tool state exceeds kToolMemoryBytes");
   static_assert(alignof(T) <= 8, "tool state alignment exceeds the block's");
-  return *std::launder(reinterpret_cast<T*>(state.memory.data()));
+  // Through void*: the block is 8-byte aligned, which -Wcast-align cannot see in a cast from
+  // unsigned char* (it warns on Cortex-M for any T aligned above 1).
+  void* storage = state.memory.data();
+  return *std::launder(static_cast<T*>(storage));
 }
 
 // The one signature every tool implements. tau_Nm arrives zeroed; the tool fills n_joints entries.
