@@ -2,5 +2,5 @@
 if(HAPTOS_PLATFORM STREQUAL "mcu")
   add_subdirectory(${HAPTOS_BOARD})
 else()
-  haptos_add_present_subdirectories(common ft trc sim-link linux)
+  haptos_add_present_subdirectories(common ft trc sim-link linux phantom ur5e)
 endif()

@@ -5,6 +5,12 @@ haptos_firmware_library(haptos_ft
   DEPS haptos::shared)
 target_include_directories(haptos_ft PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
+# OptoForce HEX-E (UR5e handle): General DAQ frames, counts -> SI, offset and gravity compensation.
+haptos_firmware_library(haptos_ft_optoforce
+  SOURCES src/optoforce.cpp
+  DEPS haptos::shared)
+target_include_directories(haptos_ft_optoforce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   haptos_host_library(haptos_ft_netft SOURCES src/netft_client.cpp DEPS haptos_ft)
 endif()

@@ -3,7 +3,12 @@
 haptos_firmware_library(haptos_servo_config
   SOURCES
     src/servo_config.cpp
-  DEPS haptos_tools haptos_runtime haptos_robot)
+  DEPS haptos_tools haptos_runtime haptos_robot
+       haptos_tool_phantom
+       haptos_tool_coupling
+       haptos_tool_dumbbell
+       haptos_tool_shift
+       haptos_tool_torus)
 target_include_directories(haptos_servo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 # The platform-independent servo cycle (app.hpp): board.read → servo_step → board.write →

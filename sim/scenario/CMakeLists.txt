@@ -10,4 +10,5 @@ haptos_host_library(haptos_sim_scenario
     src/table_reader.cpp
     src/timeline.cpp)
 target_include_directories(haptos_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(haptos_sim_scenario PRIVATE tomlplusplus::tomlplusplus haptos::haptos_safety)
+target_link_libraries(haptos_sim_scenario PRIVATE tomlplusplus::tomlplusplus haptos::haptos_safety
+                                                  haptos_servo_config)

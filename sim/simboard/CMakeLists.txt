@@ -9,7 +9,13 @@ haptos_host_library(haptos_simboard_checks
     src/fault_injector.cpp
     src/outputs.cpp
     src/tool_checks.cpp
-  DEPS haptos_sim_scenario haptos_tools haptos_safety)
+    src/checks_torus.cpp
+    src/checks_dumbbell.cpp
+    src/checks_shift.cpp
+  DEPS haptos_sim_scenario haptos_tools haptos_safety
+       haptos_tool_torus haptos_twin_torus
+       haptos_twin_dumbbell
+       haptos_twin_shift)
 target_include_directories(haptos_simboard_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 haptos_host_library(haptos_simboard_core

@@ -1,2 +1,3 @@
 add_subdirectory(shared)
 add_subdirectory(firmware)
+add_subdirectory(boards)

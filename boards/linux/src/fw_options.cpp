@@ -22,14 +22,16 @@ constexpr std::array<RobotName, 3> kRobots = {{
 
 constexpr std::string_view kSimPrefix = "sim@";
 constexpr std::string_view kTrcPrefix = "trc:";
+constexpr std::string_view kUr5ePrefix = "ur5e@";
 
 void check_board_spec(const std::string& board) {
   const std::string_view spec = board;
   if (spec.substr(0, kSimPrefix.size()) != kSimPrefix &&
-      spec.substr(0, kTrcPrefix.size()) != kTrcPrefix) {
+      spec.substr(0, kTrcPrefix.size()) != kTrcPrefix &&
+      spec.substr(0, kUr5ePrefix.size()) != kUr5ePrefix) {
     throw UsageError(
         "--board: expected sim@HOST:PORT or trc:sim@HOST:PORT, trc:port@BASE, "
-        "trc:mem@BASE, got '" +
+        "trc:mem@BASE, ur5e@HOST[:PORT], got '" +
         board + "'");
   }
 }
@@ -71,7 +73,8 @@ std::optional<FwOptions> parse_fw_options(int argc, char** argv) {
   double duration_s = 0.0;
   std::string robot = robot_name(o.robot);
   app.add_option("--board", o.board,
-                 "sim@HOST:PORT, or trc:sim@HOST:PORT | trc:port@BASE | trc:mem@BASE")
+                 "sim@HOST:PORT, trc:sim@HOST:PORT | trc:port@BASE | trc:mem@BASE, or "
+                 "ur5e@HOST[:PORT][,upload=PORT]")
       ->required();
   app.add_option("--tool", o.tool, "virtual tool at boot: " + tool_names());
   app.add_option("--rate", o.rate_Hz, "servo rate in Hz (default 1000)")
@@ -110,6 +113,14 @@ std::optional<FwOptions> parse_fw_options(int argc, char** argv) {
   }
   o.robot = known->id;
   check_board_spec(o.board);
+  // A UR5e board drives a UR5e: --robot ur5e is implied, and any other robot is a usage error.
+  if (std::string_view(o.board).substr(0, kUr5ePrefix.size()) == kUr5ePrefix) {
+    if (app.count("--robot") > 0 && o.robot != app::RobotId::kUr5e) {
+      throw UsageError("--board " + o.board + ": a UR5e board needs --robot ur5e, got '" + robot +
+                       "'");
+    }
+    o.robot = app::RobotId::kUr5e;
+  }
   if (!tool_id_by_name(o.tool)) {
     throw UsageError("--tool: unknown tool '" + o.tool + "' (known: " + tool_names() + ")");
   }

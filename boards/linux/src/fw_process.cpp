@@ -16,6 +16,7 @@
 #include "haptos/boards/sim_link/sim_link_board.hpp"
 #include "haptos/boards/sim_link/udp.hpp"
 #include "haptos/boards/trc/factory.hpp"
+#include "haptos/boards/ur5e/ur5e_board.hpp"
 
 namespace haptos::boards::linux_platform {
 namespace {
@@ -104,9 +105,11 @@ void open_sockets(const FwOptions& options, FwIo& io) {
 struct BoardStorage {
   std::optional<sl::SimLinkBoard> sim;
   trc::TrcBoardStorage trc;
+  std::optional<ur5e::Ur5eBoard> ur5e;
 };
 
 constexpr std::string_view kSimPrefix = "sim@";
+constexpr std::string_view kUr5ePrefix = "ur5e@";
 
 // The board for `options` (not yet opened); throws UsageError for a bad spec or combination.
 Board& make_board(const FwOptions& options, std::uint8_t n_joints, BoardStorage& storage) {
@@ -126,6 +129,25 @@ Board& make_board(const FwOptions& options, std::uint8_t n_joints, BoardStorage&
     config.n_joints = n_joints;
     storage.sim.emplace(config);
     return *storage.sim;
+  }
+  if (spec.substr(0, kUr5ePrefix.size()) == kUr5ePrefix) {
+    // A UR5e over RTDE (boards/ur5e): the robot's 2 ms packages pace the loop.
+    ur5e::Ur5eBoardConfig config{};
+    std::array<char, ur5e::kClientError_B> error{};
+    if (!ur5e::parse_ur5e_spec(options.board.c_str() + kUr5ePrefix.size(), config, error)) {
+      throw UsageError(std::string("--board: ") + error.data());
+    }
+    if (options.rate_Hz % ur5e::kRobotRate_Hz != 0U || !options.deadman.empty()) {
+      throw UsageError(!options.deadman.empty()
+                           ? "--deadman: the UR5e reads its dead-man switch from a digital input "
+                             "(ur5e@HOST,deadman=BIT)"
+                           : "--rate " + std::to_string(options.rate_Hz) +
+                                 ": the UR5e board needs a multiple of the robot's 500 Hz");
+    }
+    config.lockstep = options.lockstep;
+    config.rate_Hz = options.rate_Hz;
+    storage.ur5e.emplace(config);
+    return *storage.ur5e;
   }
   trc::TrcBoardSpec trc_spec{};
   trc::SpecError error{};
@@ -248,7 +270,7 @@ int run_firmware(const FwOptions& options) {
     if (duration_ns != 0 && now_ns - start_ns + period_ns >= duration_ns) {
       break;  // this cycle was the last one that starts within the duration
     }
-    if (!options.lockstep) {
+    if (!options.lockstep && !board.lockstep()) {  // a board that paces the loop: no sleeping
       if (now_ns > next_deadline_ns) {
         ++misses;
         const std::uint64_t late_periods = (now_ns - next_deadline_ns) / period_ns + 1;

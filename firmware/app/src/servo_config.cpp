@@ -5,7 +5,12 @@
 #include "haptos/robot/models.hpp"
 #include "haptos/runtime/idle_tool.hpp"
 #include "haptos/safety/safety_limits.hpp"
+#include "haptos/tools/coupling/coupling_tool.hpp"
+#include "haptos/tools/dumbbell/dumbbell_tool.hpp"
 #include "haptos/tools/gravity_tool.hpp"
+#include "haptos/tools/phantom/guidance_tool.hpp"
+#include "haptos/tools/shift/shift_tool.hpp"
+#include "haptos/tools/torus/torus_tool.hpp"
 #include "haptos/tools/wall_tool.hpp"
 
 namespace haptos::app {
@@ -102,8 +107,17 @@ constexpr double kUr5eElbowStretched_rad = 0.0;
 // Reach 0.85 m (UR5e data sheet) plus the handle: a 1 m box around the base.
 constexpr double kUr5eWorkspaceMax_m = 1.0;
 
-constexpr runtime::ToolEntry kTools[] = {runtime::kIdleTool, tools::kGravityTool,
-                                         tools::kWallTool};
+// In id order (tool.hpp's table; the CLI and the scenario parser list them this way).
+constexpr runtime::ToolEntry kTools[] = {runtime::kIdleTool,
+                                         tools::kGravityTool,
+                                         tools::kWallTool,
+                                         tools::torus::kTorusTool,
+                                         tools::shift::kShiftTool,
+                                         tools::dumbbell::kDumbbellTool,
+                                         tools::kCouplingTool,
+                                         tools::phantom::kPhantomFreeTool,
+                                         tools::phantom::kPhantomContactTool,
+                                         tools::phantom::kPhantomGuidanceTool};
 constexpr runtime::ToolTable kToolTable{kTools, sizeof(kTools) / sizeof(kTools[0])};
 
 const robot::RobotModel& robot_model(RobotId id) {
@@ -186,6 +200,25 @@ void ur5e_geometry(runtime::ServoModel& m) {
           kUr5eWorkspaceMax_m);
 }
 
+// The PHANToM 1.0A's own limits (tools/phantom/contact_tool.hpp: 6 N, devices.md §1.3). A tip
+// force F gives |τ_j| <= F (l1 + l2) on every joint (the largest moment arm), so each joint's
+// torque limit is min(drive, 6 N x 0.2794 m): 1.676 N·m on joint 1, the drives' 1.445 N·m on 2
+// and 3. The torque may sweep that range in 10 ms (the PUMA's 100 ms would round a contact's
+// onset and a 5-10 kHz texture's edges off; the PHANToM's cable drive has no gearbox to spare).
+constexpr double kPhantomReach_m = tools::phantom::kL1_m + tools::phantom::kL2_m;
+constexpr double kPhantomTorqueRiseTime_s = 0.01;
+
+void phantom_limits(runtime::ServoModel& m) {
+  static constexpr QTorque kForceTorque =
+      QTorque::from_double(tools::phantom::kPhantomMaxForce_N * kPhantomReach_m);
+  static constexpr fx::Q<16> kRiseTime = fx::Q<16>::from_double(kPhantomTorqueRiseTime_s);
+  for (std::size_t j = 0; j < tools::phantom::kPhantomJoints; ++j) {
+    safety::JointLimits& l = m.limits.joints[j];
+    l.tau_max_Nm = fx::min(l.tau_max_Nm, kForceTorque);
+    l.tau_rate_max_Nm_per_s = fx::div<QTorqueRate>(l.tau_max_Nm, kRiseTime);
+  }
+}
+
 }  // namespace
 
 const runtime::ToolTable& tool_table() noexcept { return kToolTable; }
@@ -230,8 +263,9 @@ bool build_servo_model(const AppOptions& options, runtime::ServoModel& model) no
   switch (options.robot) {
     case RobotId::kPuma560: puma_geometry(model); break;
     case RobotId::kUr5e: ur5e_geometry(model); break;
-    // The PHANToM 1.0A: 3 joints, no singularity inside its joint limits' box; joint limits only.
-    case RobotId::kPhantom10a: break;
+    // The PHANToM 1.0A: 3 joints, no singularity inside its joint limits' box; joint limits and
+    // the device's force and torque-rate limits.
+    case RobotId::kPhantom10a: phantom_limits(model); break;
   }
   return true;
 }

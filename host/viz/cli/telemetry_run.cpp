@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <optional>
 
+#include <unistd.h>
+
 #include "haptos/telemetry/recording.hpp"
 #include "haptos/viz/error.hpp"
 #include "haptos/viz/live.hpp"
@@ -13,6 +15,7 @@
 #include "haptos/viz/replay.hpp"
 #include "haptos/viz/robot_scene.hpp"
 #include "haptos/viz/telemetry_names.hpp"
+#include "haptos/viz/tool_scene.hpp"
 #include "plot.hpp"
 #include "subprocess.hpp"
 
@@ -48,13 +51,21 @@ class FrameSink {
           "-s", size, "-r", fps, "-i", "-", "-c:v", "libx264", "-preset", "veryfast",
           "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_.string()});
     } else if (const auto* frames = std::get_if<FramesOutput>(&options.output)) {
-      std::filesystem::create_directories(frames->dir);
+      // The sequence goes into a temporary sibling of DIR, which becomes DIR (or, for a DIR that
+      // exists, gives it its frames) only when every frame is written: a failing run leaves
+      // nothing behind.
+      const std::filesystem::path dir = frames->dir.lexically_normal();
+      const std::filesystem::path name = dir.has_filename() ? dir.filename() : dir.parent_path().filename();
+      tmp_ = (dir.has_filename() ? dir : dir.parent_path()).parent_path() /
+             ("." + name.string() + ".tmp-" + std::to_string(::getpid()));
+      std::filesystem::remove_all(tmp_);
+      std::filesystem::create_directory(tmp_);
     }
   }
   ~FrameSink() {
     if (!tmp_.empty()) {
       std::error_code ec;
-      std::filesystem::remove(tmp_, ec);
+      std::filesystem::remove_all(tmp_, ec);
     }
   }
   FrameSink(const FrameSink&) = delete;
@@ -63,10 +74,8 @@ class FrameSink {
   void add(const Image& image) {
     if (ffmpeg_) {
       ffmpeg_->write(image.rgb.data(), image.rgb.size());
-    } else if (const auto* frames = std::get_if<FramesOutput>(&options_.output)) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame-%05d.png", count_);
-      write_png(frames->dir / name, image);
+    } else if (std::holds_alternative<FramesOutput>(options_.output)) {
+      write_png(tmp_ / frame_name(count_), image);
     }
     ++count_;
   }
@@ -79,11 +88,27 @@ class FrameSink {
       const auto& video = std::get<VideoOutput>(options_.output);
       std::filesystem::rename(tmp_, video.path);
       tmp_.clear();
+    } else if (const auto* frames = std::get_if<FramesOutput>(&options_.output)) {
+      if (!std::filesystem::exists(frames->dir)) {
+        std::filesystem::rename(tmp_, frames->dir);
+      } else {
+        for (int k = 0; k < count_; ++k) {
+          std::filesystem::rename(tmp_ / frame_name(k), frames->dir / frame_name(k));
+        }
+        std::filesystem::remove_all(tmp_);
+      }
+      tmp_.clear();
     }
   }
   int count() const { return count_; }
 
  private:
+  static std::string frame_name(int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%05d.png", k);
+    return name;
+  }
+
   const Options& options_;
   std::optional<PipeToProgram> ffmpeg_;
   std::filesystem::path tmp_;
@@ -104,14 +129,25 @@ RendererOptions renderer_options(const ViewOptions& v) {
   return r;
 }
 
-// One camera for a whole sequence, so the picture does not breathe: the preset fitted to the
-// first frame's scene and every handle position the sequence visits.
+// One camera for a whole sequence, so the picture does not breathe. For a recording about a tool
+// with a scene: that tool's preset at its first frame (it frames the tool's geometry, which the
+// handle stays near); else the preset fitted to the first frame's scene and every handle position
+// the sequence visits (frames that cannot be drawn are left to fail when they are drawn).
 Camera sequence_camera(const TelemetrySceneModel& model, const Replay& replay,
-                       const TelemetryContext& context, const FrameView& view) {
-  const Scene first = telemetry_scene(model, replay.telemetry.front(), context, view);
+                       std::uint16_t main_tool, const FrameView& view) {
   if (view.camera) return *view.camera;
+  TelemetryContext context{replay.t0_ns(), ""};
+  if (tool_has_scene(main_tool)) {
+    for (std::size_t i = 0; i < replay.telemetry.size(); ++i) {
+      if (replay.telemetry[i].tool_id != main_tool) continue;
+      set_trail(context, replay.telemetry, i);
+      return telemetry_scene(model, replay.telemetry[i], context, view).camera;
+    }
+  }
+  const Scene first = telemetry_scene(model, replay.telemetry.front(), context, view);
   Bounds bounds = scene_bounds(first);
   for (const wire::TelemetryFrame& f : replay.telemetry) {
+    if (f.n_joints != model.robot.actuated.size()) continue;
     bounds.add(handle_pose(model.robot, telemetry_joint_angles(model.robot, f)).translation());
   }
   bounds.add({bounds.min_m.x(), bounds.min_m.y(), std::min(bounds.min_m.z(), first.ground.z_m)});
@@ -119,9 +155,21 @@ Camera sequence_camera(const TelemetrySceneModel& model, const Replay& replay,
                     static_cast<double>(view.width_px) / view.height_px);
 }
 
+std::uint16_t recording_main_tool(const Replay& replay) {
+  std::vector<std::uint16_t> ids;
+  ids.reserve(replay.telemetry.size());
+  for (const wire::TelemetryFrame& f : replay.telemetry) ids.push_back(f.tool_id);
+  return main_tool_id(ids);
+}
+
 int replay_run(const Options& options, const ReplaySource& source, std::ostream& err) {
   const Replay replay = load_replay(source.file);
   err << "haptos-viz: " << source.file.string() << ": " << replay_summary(replay) << "\n";
+  const std::uint16_t main_tool = recording_main_tool(replay);
+  if (!replay.telemetry.empty()) {
+    err << "haptos-viz: " << source.file.string() << ": main tool: " << tool_name(main_tool)
+        << (tool_has_scene(main_tool) ? " (its scene)" : "") << "\n";
+  }
   if (const auto* plot = std::get_if<PlotOutput>(&options.output)) {
     write_plots(source.file, replay, plot->dir, err);
     return 0;
@@ -129,12 +177,15 @@ int replay_run(const Options& options, const ReplaySource& source, std::ostream&
   if (replay.telemetry.empty()) {
     throw VizError(source.file.string() + ": no telemetry frames to draw");
   }
-  TelemetrySceneModel model{telemetry_robot(options.telemetry, replay.telemetry.front().n_joints),
-                            {}};
+  TelemetrySceneModel model{
+      telemetry_robot(options.telemetry, replay.telemetry.front().n_joints, main_tool), {}};
   if (options.telemetry.wall) {
     model.wall = *options.telemetry.wall;
   } else if (apply_wall_param_events(model.wall, replay.events) > 0) {
     err << "haptos-viz: wall geometry from the recording's parameter events\n";
+  }
+  if (apply_tool_param_events(model.params, main_tool, replay.events) > 0) {
+    err << "haptos-viz: " << tool_name(main_tool) << " parameters from the recording's events\n";
   }
   FrameView view = frame_view(options.view);
   Renderer renderer(renderer_options(options.view));
@@ -143,11 +194,12 @@ int replay_run(const Options& options, const ReplaySource& source, std::ostream&
     const auto t_ns = static_cast<std::uint64_t>(std::llround(png->snapshot_s * kNsPerS));
     const wire::TelemetryFrame& frame = *telemetry_at(replay, t_ns);
     context.last_event = last_fault_event(replay, frame.t_ns);
+    set_trail(context, replay.telemetry, static_cast<std::size_t>(&frame - replay.telemetry.data()));
     write_png(png->path, renderer.render(telemetry_scene(model, frame, context, view),
                                          view.width_px, view.height_px));
     return 0;
   }
-  view.camera = sequence_camera(model, replay, context, view);
+  view.camera = sequence_camera(model, replay, main_tool, view);
   const TelemetryOptions& t = options.telemetry;
   const double duration_s = static_cast<double>(replay.duration_ns()) / kNsPerS;
   const double end_s = t.end_s < 0.0 ? duration_s : std::min(t.end_s, duration_s);
@@ -159,12 +211,31 @@ int replay_run(const Options& options, const ReplaySource& source, std::ostream&
     const wire::TelemetryFrame& frame =
         *telemetry_at(replay, static_cast<std::uint64_t>(std::llround(at_s * kNsPerS)));
     context.last_event = last_fault_event(replay, frame.t_ns);
+    set_trail(context, replay.telemetry, static_cast<std::size_t>(&frame - replay.telemetry.data()));
     sink.add(renderer.render(telemetry_scene(model, frame, context, view), view.width_px,
                              view.height_px));
     progress(err, k + 1, total);
   }
   sink.finish();
   return 0;
+}
+
+// The live view's trail: the states it drew, newest last, kept to the trail window; the run
+// start is the first state of the current tool's active run.
+void add_to_trail(TelemetryContext& context, const wire::TelemetryFrame& newest) {
+  std::vector<wire::TelemetryFrame>& trail = context.trail;
+  if (!trail.empty() && trail.back().seq == newest.seq) return;
+  const bool active = safety_state_passes_torque(newest.safety_state);
+  if (!active || (context.run_start && context.run_start->tool_id != newest.tool_id)) {
+    context.run_start.reset();
+  }
+  if (active && !context.run_start) context.run_start = newest;
+  trail.push_back(newest);
+  const auto window_ns = static_cast<std::uint64_t>(kTrailWindow_s * kNsPerS);
+  std::size_t drop = 0;
+  while (drop < trail.size() && newest.t_ns - trail[drop].t_ns > window_ns) ++drop;
+  drop = std::max(drop, trail.size() > kTrailMaxFrames ? trail.size() - kTrailMaxFrames : 0);
+  trail.erase(trail.begin(), trail.begin() + static_cast<std::ptrdiff_t>(drop));
 }
 
 int live_run(const Options& options, const LiveSource& source, std::ostream& err) {
@@ -188,13 +259,15 @@ int live_run(const Options& options, const LiveSource& source, std::ostream& err
     if (!s.newest || std::chrono::steady_clock::now() < next_frame) continue;
     next_frame += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     if (!model) {
-      model = TelemetrySceneModel{telemetry_robot(options.telemetry, s.newest->n_joints),
-                                  options.telemetry.wall.value_or(WallGeometry{})};
+      model = TelemetrySceneModel{
+          telemetry_robot(options.telemetry, s.newest->n_joints, s.newest->tool_id),
+          options.telemetry.wall.value_or(WallGeometry{})};
       renderer.emplace(renderer_options(options.view));
       context.t0_ns = s.newest->t_ns;
       if (!view.camera) view.camera = telemetry_scene(*model, *s.newest, context, view).camera;
       if (sequence) sink.emplace(options);
     }
+    add_to_trail(context, *s.newest);
     if (sequence) {
       context.last_event = s.last_fault ? s.last_fault->text.data() : "";
       sink->add(renderer->render(telemetry_scene(*model, *s.newest, context, view), view.width_px,
@@ -217,12 +290,16 @@ int live_run(const Options& options, const LiveSource& source, std::ostream& err
 
 }  // namespace
 
-RobotModel telemetry_robot(const TelemetryOptions& options, std::uint8_t n_joints) {
+RobotModel telemetry_robot(const TelemetryOptions& options, std::uint8_t n_joints,
+                           std::uint16_t tool_id) {
   std::filesystem::path urdf = options.urdf;
   if (urdf.empty()) {
-    const std::optional<RobotKind> kind = options.robot.empty()
-                                              ? robot_kind_for_joints(n_joints)
-                                              : robot_kind_from_name(options.robot);
+    // A robot named on the command line, else the one the tool works on, else by joint count.
+    const std::string tool_robot = tool_robot_name(tool_id);
+    const std::optional<RobotKind> kind =
+        !options.robot.empty() ? robot_kind_from_name(options.robot)
+        : !tool_robot.empty()  ? robot_kind_from_name(tool_robot)
+                               : robot_kind_for_joints(n_joints);
     if (!kind) {
       throw VizError("the telemetry has " + std::to_string(n_joints) +
                      " joints and no robot of shared/models has that many; give --urdf");

@@ -9,8 +9,10 @@
 
 namespace haptos::viz::cli {
 
-// The robot a stream of n_joints is drawn with (TelemetryOptions); throws VizError.
-RobotModel telemetry_robot(const TelemetryOptions& options, std::uint8_t n_joints);
+// The robot a stream of n_joints on tool tool_id is drawn with: --urdf, --robot, the tool's robot
+// (the UR5e for the coupling tool), or the joint count's (TelemetryOptions); throws VizError.
+RobotModel telemetry_robot(const TelemetryOptions& options, std::uint8_t n_joints,
+                           std::uint16_t tool_id = 0);
 
 // Runs a ReplaySource or LiveSource; errors as one line each on err, progress lines on err.
 // Returns the exit code (0, or 1 on failure, with nothing half-written).

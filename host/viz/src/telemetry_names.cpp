@@ -3,14 +3,13 @@
 #include "haptos/safety/fault_codes.hpp"
 #include "haptos/safety/supervisor.hpp"
 #include "haptos/tools/wall_tool.hpp"
+#include "haptos/viz/tool_scene.hpp"
 
 namespace haptos::viz {
 namespace {
 
 using safety::SafetyState;
 
-constexpr std::uint16_t kIdleToolId = 1;     // servo_config.hpp's tool table
-constexpr std::uint16_t kGravityToolId = 2;
 constexpr std::uint8_t kPhantomJoints = 3;
 constexpr std::uint8_t kArmJoints = 6;
 
@@ -33,6 +32,10 @@ bool safety_state_is_fault(std::uint8_t safety_state) {
   return s == SafetyState::kFault || s == SafetyState::kSafeStop;
 }
 
+bool safety_state_passes_torque(std::uint8_t safety_state) {
+  return safety::torque_enabled(static_cast<SafetyState>(safety_state));
+}
+
 std::string fault_code_name(std::uint16_t code) {
   if (code > safety::kFaultCodeLast) return "fault " + std::to_string(code);
   return safety::fault_name(static_cast<safety::FaultCode>(code));
@@ -43,7 +46,10 @@ std::string tool_name(std::uint16_t tool_id) {
     case kIdleToolId: return "idle";
     case kGravityToolId: return "gravity";
     case tools::kWallToolId: return "wall";
-    default: return "tool " + std::to_string(tool_id);
+    default: {
+      const std::string name = tool_entry_name(tool_id);
+      return name.empty() ? "tool " + std::to_string(tool_id) : name;
+    }
   }
 }
 

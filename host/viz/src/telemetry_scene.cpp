@@ -8,6 +8,7 @@
 #include "haptos/viz/error.hpp"
 #include "haptos/viz/robot_scene.hpp"
 #include "haptos/viz/telemetry_names.hpp"
+#include "haptos/viz/tool_scene.hpp"
 
 namespace haptos::viz {
 namespace {
@@ -25,6 +26,7 @@ constexpr double kHandleRadius_m = 0.018;
 constexpr Rgba kForceColor{0.90f, 0.30f, 0.12f, 1.0f};
 constexpr Rgba kHandleColor{0.15f, 0.15f, 0.17f, 1.0f};
 constexpr Rgba kFaultText{0.70f, 0.05f, 0.05f, 1.0f};
+constexpr double kToolGroundClearance_m = 0.01;
 
 Eigen::Vector3d force_sensor_N(const wire::TelemetryFrame& frame) {
   return Eigen::Vector3d(frame.force_sensor_mN[0], frame.force_sensor_mN[1],
@@ -82,6 +84,8 @@ std::string telemetry_overlay_text(const TelemetrySceneModel& model,
                              frame.tool_state[kWallForceWord_mN] * kNPerMn)
                     : "   wall: free";
   }
+  const std::string tool_line = tool_overlay_line(model.params, frame);
+  if (!tool_line.empty()) text += "\n" + tool_line;
   return text;
 }
 
@@ -113,9 +117,28 @@ Scene telemetry_scene(const TelemetrySceneModel& model, const wire::TelemetryFra
   if (frame.tool_id == tools::kWallToolId) {
     add_wall(scene, model.wall, p_handle_m, frame.tool_state[kWallContactWord] != 0);
   }
+  const ToolSceneOut tool = add_tool_scene(
+      scene, ToolSceneInput{model.robot, model.params, frame, context.trail, context.run_start,
+                            q_rad, T_world_handle});
   place_ground(scene);
+  // A tool's paths may be the lowest thing in the scene (the PHANToM's teacher circle): the floor
+  // goes a little lower, so lines lying on it do not fight it for depth.
+  if (tool.drawn) scene.ground.z_m -= kToolGroundClearance_m;
   const double aspect = static_cast<double>(view.width_px) / view.height_px;
-  scene.camera = view.camera ? *view.camera : robot_camera(scene, view.preset, aspect);
+  if (view.camera) {
+    scene.camera = *view.camera;
+  } else if (tool.focus && !tool.focus->empty()) {
+    scene.camera = fit_camera(*tool.focus, view.preset, kRobotFov_deg, aspect);
+    if (tool.iso_from && view.preset == CameraView::kIso) {
+      // The same fitted distance, from the tool's direction.
+      const Eigen::Vector3d target_m = scene.camera.target_m;
+      scene.camera = look_at_camera(
+          target_m + (scene.camera.position_m - target_m).norm() * tool.iso_from->normalized(),
+          target_m, kRobotFov_deg);
+    }
+  } else {
+    scene.camera = robot_camera(scene, view.preset, aspect);
+  }
 
   Label overlay;
   overlay.text = telemetry_overlay_text(model, frame, context);
@@ -126,6 +149,30 @@ Scene telemetry_scene(const TelemetrySceneModel& model, const wire::TelemetryFra
   if (safety_state_is_fault(frame.safety_state)) overlay.color = kFaultText;
   scene.labels.push_back(overlay);
   return scene;
+}
+
+void set_trail(TelemetryContext& context, const std::vector<wire::TelemetryFrame>& frames,
+               std::size_t index) {
+  context.trail.clear();
+  context.run_start.reset();
+  if (index >= frames.size()) return;
+  const wire::TelemetryFrame& now = frames[index];
+  const auto window_ns = static_cast<std::uint64_t>(kTrailWindow_s * kNsPerS);
+  std::size_t first = index;
+  while (first > 0 && now.t_ns - frames[first - 1].t_ns <= window_ns) --first;
+  const std::size_t n = index - first;
+  const std::size_t stride = std::max<std::size_t>(1, (n + kTrailMaxFrames - 1) / kTrailMaxFrames);
+  // Thinned from the frame backwards, so the newest part of the trail keeps its full density.
+  for (std::size_t k = index; k >= first + stride; k -= stride) {
+    context.trail.push_back(frames[k - stride]);
+  }
+  std::reverse(context.trail.begin(), context.trail.end());
+  std::size_t start = index;
+  while (start > 0 && frames[start - 1].tool_id == now.tool_id &&
+         safety_state_passes_torque(frames[start - 1].safety_state)) {
+    --start;
+  }
+  if (safety_state_passes_torque(frames[start].safety_state)) context.run_start = frames[start];
 }
 
 }  // namespace haptos::viz

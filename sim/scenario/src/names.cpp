@@ -2,10 +2,12 @@
 // renumbering there cannot leave the scenario files meaning something else.
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 
+#include "haptos/app/servo_config.hpp"
 #include "haptos/safety/fault_codes.hpp"
 #include "haptos/scenario/parse.hpp"
 
@@ -56,12 +58,6 @@ constexpr std::array<std::pair<FaultCode, const char*>, safety::kFaultCodeLast> 
     {FaultCode::kEstop, "estop"},
 }};
 
-// servo_config.hpp (brief item 6): the CLI names and ids of the shipped tools.
-constexpr std::array<std::pair<std::uint16_t, const char*>, 3> kToolNames{{
-    {1, "idle"},
-    {2, "gravity"},
-    {3, "wall"},
-}};
 
 template <class Table>
 const char* name_of(const Table& table, decltype(table[0].first) key) noexcept {
@@ -110,8 +106,24 @@ const char* fault_code_name(std::uint16_t code) noexcept {
   return name_of(kFaultCodeNames, static_cast<FaultCode>(code));
 }
 
+// The firmware's own tool table (servo_config.hpp): one list of names and ids for both.
+std::string tool_names() {
+  const runtime::ToolTable& tools = app::tool_table();
+  std::string out;
+  for (std::size_t i = 0; i < tools.count; ++i) {
+    out += (i == 0 ? "" : ", ") + std::string(tools.entries[i].name);
+  }
+  return out;
+}
+
 std::optional<std::uint16_t> tool_id_from_name(std::string_view name) noexcept {
-  return key_of(kToolNames, name);
+  const runtime::ToolTable& tools = app::tool_table();
+  for (std::size_t i = 0; i < tools.count; ++i) {
+    if (name == tools.entries[i].name) {
+      return tools.entries[i].id;
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace haptos::scenario

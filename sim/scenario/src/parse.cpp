@@ -100,7 +100,7 @@ void read_tool(const TableReader& root, Scenario& s) {
   const TableReader t(*root.table("tool", true), root.file(), "tool");
   s.tool.name = t.string("name");
   if (!tool_id_from_name(s.tool.name)) {
-    t.fail("name", "'" + s.tool.name + "' is not a tool (idle, gravity, wall)", t.node("name"));
+    t.fail("name", "'" + s.tool.name + "' is not a tool (" + tool_names() + ")", t.node("name"));
   }
   if (const toml::table* params = t.table("params", false)) {
     const TableReader p(*params, root.file(), "tool.params");

@@ -174,7 +174,7 @@ void read_controls(const TableReader& root, Scenario& s) {
     if (c.command == ControlKind::kSelectTool) {
       c.tool = t.string("tool");
       if (!tool_id_from_name(c.tool)) {
-        t.fail("tool", "'" + c.tool + "' is not a tool (idle, gravity, wall)", t.node("tool"));
+        t.fail("tool", "'" + c.tool + "' is not a tool (" + tool_names() + ")", t.node("tool"));
       }
     } else if (c.command == ControlKind::kSetParam) {
       c.param_id = static_cast<std::uint16_t>(t.integer("param_id", 1, UINT16_MAX));

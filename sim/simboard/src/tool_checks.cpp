@@ -26,8 +26,15 @@ std::string joined(const std::vector<std::string>& words) {
 
 // One entry per tool with its own checks: `{ "<tool>", {keys...}, check_fn }`, defined in
 // checks_<tool>.cpp and declared here.
+ToolChecker torus_checker();  // checks_torus.cpp
+ToolChecker dumbbell_checker();  // checks_dumbbell.cpp
+ToolChecker shift_checker();  // checks_shift.cpp
+
 const std::vector<ToolChecker>& tool_checkers() {
   static const std::vector<ToolChecker> checkers = {
+      torus_checker(),
+      dumbbell_checker(),
+      shift_checker(),
   };
   return checkers;
 }

@@ -13,3 +13,16 @@ target_include_directories(robot_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/
                                                ${HAPTOS_KDL_PARSER_INCLUDE_DIR}
                                                ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(robot_bench PRIVATE HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
+# dumbbell_step per contact mode, fixed point beside the double twin.
+haptos_bench(dumbbell_bench SOURCES dumbbell_bench.cpp DEPS haptos_tool_dumbbell haptos_twin_dumbbell)
+# The dumbbell tool's whole cycle per mode and its computed-torque law (issue 6: <= 5 µs).
+haptos_bench(dumbbell_tool_bench SOURCES dumbbell_tool_bench.cpp DEPS haptos_tool_dumbbell)
+# The PHANToM tools' cycle (tool step with FK, J, g; servo_step; board I/O) (issue 9: <= 2 µs).
+haptos_bench(phantom_bench SOURCES phantom_bench.cpp
+  DEPS haptos_tool_phantom haptos_servo_config haptos_phantom_core)
+# The torus tool's cycle and its kernels (issue 5: <= 3 µs).
+haptos_bench(torus_bench SOURCES torus_bench.cpp DEPS haptos_tool_torus)
+# The shift tool's cycle (torus + pattern) and its Lamé kernels (issue 5: <= 3 µs).
+haptos_bench(shift_bench SOURCES shift_bench.cpp DEPS haptos_tool_shift)
+# The coupling tool's cycle and its parts (issue 8: <= 10 µs per 500 Hz cycle).
+haptos_bench(coupling_bench SOURCES coupling_bench.cpp DEPS haptos_tool_coupling)

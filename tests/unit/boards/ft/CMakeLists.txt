@@ -4,6 +4,7 @@ haptos_test(ft_unit_tests
   SOURCES rdt_record_test.cpp ft_driver_test.cpp
   DEPS haptos_ft
   LABELS unit)
+haptos_test(ft_optoforce_tests SOURCES optoforce_test.cpp DEPS haptos_ft_optoforce LABELS unit)
 if(TARGET haptos_ft_netft)
   haptos_test(ft_netft_tests SOURCES netft_client_test.cpp DEPS haptos_ft_netft LABELS unit)
 endif()

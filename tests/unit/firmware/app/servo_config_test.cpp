@@ -2,7 +2,9 @@
 // generated model (URDF joint and velocity limits, drive torque limits) and its stated constants.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <ostream>
 #include <string>
 
@@ -11,6 +13,7 @@
 #include "haptos/app/servo_config.hpp"
 #include "haptos/robot/models.hpp"
 #include "haptos/tools/gravity_tool.hpp"
+#include "haptos/tools/phantom/contact_tool.hpp"
 #include "haptos/tools/wall_tool.hpp"
 
 namespace haptos::app {
@@ -18,6 +21,8 @@ namespace {
 
 // One Q28 / Q24 LSB and the rounding of a from_double: 1e-7 in rad, rad/s or N·m.
 constexpr double kFormatTol = 1e-7;
+// One LSB of the torque format (Q19, safety/formats.hpp): a limit computed in it rounds to that.
+constexpr double kTorqueLsb_Nm = 1.0 / (1 << 19);
 constexpr double kSoftMargin_rad = 0.1;
 
 TEST(ServoConfig, RefusesBadOptions) {
@@ -34,15 +39,23 @@ TEST(ServoConfig, RefusesBadOptions) {
   }
 }
 
-TEST(ServoConfig, ToolTableIsIdleGravityWall) {
+TEST(ServoConfig, ToolTableListsEveryToolOnceInIdOrder) {
+  // The ids and CLI names the issues fix (brief item 6): idle 1, gravity 2, wall 3, torus 4,
+  // shift 5, dumbbell 6, coupling 7, PHANToM free 8, contact 9, guidance 10.
+  const char* const kNames[] = {"idle",     "gravity",      "wall",
+                                "torus",    "shift",        "dumbbell",
+                                "coupling", "phantom-free", "phantom-contact",
+                                "phantom-guidance"};
   const runtime::ToolTable& t = tool_table();
-  ASSERT_EQ(t.count, 3U);
-  EXPECT_EQ(t.entries[0].id, 1);
-  EXPECT_STREQ(t.entries[0].name, "idle");
+  ASSERT_EQ(t.count, std::size(kNames));
+  for (std::size_t i = 0; i < t.count; ++i) {
+    EXPECT_EQ(t.entries[i].id, i + 1) << i;
+    EXPECT_STREQ(t.entries[i].name, kNames[i]) << i;
+    EXPECT_NE(t.entries[i].step, nullptr) << kNames[i];
+    EXPECT_EQ(runtime::find_tool(t, t.entries[i].id), i) << kNames[i];
+  }
   EXPECT_EQ(t.entries[1].id, tools::kGravityToolId);
-  EXPECT_STREQ(t.entries[1].name, "gravity");
   EXPECT_EQ(t.entries[2].id, tools::kWallToolId);
-  EXPECT_STREQ(t.entries[2].name, "wall");
   runtime::ServoModel m;
   ASSERT_TRUE(build_servo_model({RobotId::kPuma560, 1000, 4, tools::kWallToolId}, m));
   EXPECT_EQ(m.initial_tool_id, tools::kWallToolId);
@@ -75,7 +88,17 @@ TEST_P(ServoConfigLimits, JointLimitsComeFromTheModel) {
       EXPECT_NEAR(l.q_soft_min_rad.to_double(), jm.q_min.to_double() + kSoftMargin_rad, kFormatTol);
       EXPECT_NEAR(l.q_soft_max_rad.to_double(), jm.q_max.to_double() - kSoftMargin_rad, kFormatTol);
       EXPECT_EQ(l.qd_max_rad_per_s, jm.qd_max);
-      EXPECT_EQ(l.tau_max_Nm, c.model->drives[j].torque_limit_Nm);
+      if (c.id == RobotId::kPhantom10a) {
+        // The device's own force limit at its longest moment arm caps the drive's (6 N x
+        // (l1 + l2): servo_config.cpp phantom_limits).
+        const double device_Nm =
+            tools::phantom::kPhantomMaxForce_N * (tools::phantom::kL1_m + tools::phantom::kL2_m);
+        EXPECT_NEAR(l.tau_max_Nm.to_double(),
+                    std::min(c.model->drives[j].torque_limit_Nm.to_double(), device_Nm),
+                    kTorqueLsb_Nm);
+      } else {
+        EXPECT_EQ(l.tau_max_Nm, c.model->drives[j].torque_limit_Nm);
+      }
       // Encoder plausibility: 4 periods at the velocity limit.
       EXPECT_NEAR(l.encoder_step_max_rad.to_double(), jm.qd_max.to_double() * 4.0 / rate, kFormatTol);
       // The field's spring gives half the torque limit at the hard limit.

@@ -112,7 +112,8 @@ TEST(TelemetryNames, UnknownCodesAreNamedNotFatal) {
   EXPECT_EQ(fault_code_name(17), "emergency stop");
   EXPECT_EQ(fault_code_name(999), "fault 999");
   EXPECT_EQ(tool_name(1), "idle");
-  EXPECT_EQ(tool_name(9), "tool 9");
+  EXPECT_EQ(tool_name(9), "phantom-contact");
+  EXPECT_EQ(tool_name(99), "tool 99");
   EXPECT_EQ(robot_kind_for_joints(3), RobotKind::kPhantom10a);
   EXPECT_FALSE(robot_kind_for_joints(4).has_value());
 }

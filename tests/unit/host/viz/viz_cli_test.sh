@@ -84,6 +84,20 @@ expect_fail 1 "gnuplot is not on PATH" -- env PATH="$DIR/empty" "$VIZ" --replay 
 expect_fail 1 "no telemetry arrived" -- "$VIZ" --live udp://127.0.0.1:0 --duration 0.2 --out "$DIR/x.png"
 for f in x.png x.mp4 x.mp4.tmp f2 p2 p3; do [[ -e "$DIR/$f" ]] && fail "$f was written"; done
 
+# A sequence that fails mid-run (a frame no robot draws, at 0.7 s) exits 1 and leaves nothing:
+# no DIR, no temporary sibling; an existing DIR keeps exactly what it had. A good run into an
+# existing DIR adds its frames and leaves no temporary.
+"$MAKE" "$DIR/bad.htrec" --bad-frame || { echo "FAIL: cannot make the bad recording"; exit 1; }
+expect_fail 1 "has 5 joints" -- "$VIZ" --replay "$DIR/bad.htrec" --frames "$DIR/fbad" --fps 10 --size 160x120 --supersample 1
+[[ -e "$DIR/fbad" ]] && fail "a failing --frames run left $DIR/fbad"
+mkdir "$DIR/fkeep"; echo old > "$DIR/fkeep/keep.txt"
+expect_fail 1 "has 5 joints" -- "$VIZ" --replay "$DIR/bad.htrec" --frames "$DIR/fkeep" --fps 10 --size 160x120 --supersample 1
+[[ "$(ls "$DIR/fkeep")" == "keep.txt" ]] || fail "a failing --frames run changed an existing DIR: $(ls "$DIR/fkeep")"
+"$VIZ" --replay "$REC" --frames "$DIR/fkeep" --fps 10 --size 160x120 --supersample 1 2>/dev/null \
+  || fail "frames into an existing directory"
+[[ $(ls "$DIR/fkeep" | wc -l) -eq 16 ]] || fail "frames into an existing DIR: $(ls "$DIR/fkeep" | wc -l) files (want 15 + keep.txt)"
+ls -a "$DIR" | grep -q '\.tmp-' && fail "a temporary frames directory was left: $(ls -a "$DIR")"
+
 # A damaged recording still draws, and says what it skipped.
 cp "$REC" "$DIR/cut.htrec"; truncate -s -100 "$DIR/cut.htrec"
 err="$("$VIZ" --replay "$DIR/cut.htrec" --snapshot 0.5 --out "$DIR/cut.png" --size 160x120 2>&1)" \

@@ -119,8 +119,9 @@ TEST(ScenarioParse, OutOfRangeAndWrongTypeNameTheValue) {
 }
 
 TEST(ScenarioParse, UnknownNamesListTheChoices) {
-  EXPECT_EQ(error_of("[scenario]\nname = \"t\"\nduration_s = 2\n[tool]\nname = \"torus\"\n"),
-            "bad.toml:5:8: tool.name: 'torus' is not a tool (idle, gravity, wall)");
+  EXPECT_EQ(error_of("[scenario]\nname = \"t\"\nduration_s = 2\n[tool]\nname = \"torus9\"\n"),
+            "bad.toml:5:8: tool.name: 'torus9' is not a tool (idle, gravity, wall, torus, shift, "
+            "dumbbell, coupling, phantom-free, phantom-contact, phantom-guidance)");
   EXPECT_EQ(error_of(std::string(kMinimal) + "[[fault]]\nt_s = 1\nkind = \"meteor\"\n"),
             "bad.toml:9:8: fault[0].kind: 'meteor' is not a fault kind (lost_frames, late_frame, "
             "corrupt_frame, encoder_glitch, ft_spike, ft_overload, deadman_release, "

@@ -15,9 +15,12 @@ namespace haptos::viz {
 std::string safety_state_name(std::uint8_t safety_state);
 // True for the states in which the supervisor has cut the torque for a fault (FAULT, SAFE STOP).
 bool safety_state_is_fault(std::uint8_t safety_state);
+// True while the supervisor passes the tool's torque (ARMED, ACTIVE).
+bool safety_state_passes_torque(std::uint8_t safety_state);
 // "none", "F/T force overload", ...; "fault N" for an unknown code.
 std::string fault_code_name(std::uint16_t code);
-// "idle", "gravity", "wall" (the firmware's CLI names); "tool N" for another id.
+// "idle", "gravity", "wall" and the other tools' table names ("torus", "shift", ...; the
+// firmware's CLI names); "tool N" for another id.
 std::string tool_name(std::uint16_t tool_id);
 
 // The robots of shared/models, by their file stem.

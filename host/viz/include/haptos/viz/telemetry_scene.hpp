@@ -1,7 +1,7 @@
 // Telemetry state → scene (DESIGN §7): the robot at the streamed joint angles, the measured F/T
-// force as an arrow at the handle, the active tool's geometry (the wall for tool 3), and a text
-// overlay with time, tool, safety state, last fault and |F|. Plain data in, plain data out; the
-// renderer draws the result.
+// force as an arrow at the handle, the active tool's geometry (the wall for tool 3, the scenes of
+// tool_scene.hpp for tools 4-10), and a text overlay with time, tool, safety state, last fault,
+// |F| and the tool's own line. Plain data in, plain data out; the renderer draws the result.
 #pragma once
 
 #include <cstdint>
@@ -11,22 +11,29 @@
 
 #include "haptos/viz/camera.hpp"
 #include "haptos/viz/scene.hpp"
+#include "haptos/viz/tool_params.hpp"
 #include "haptos/viz/urdf_robot.hpp"
 #include "haptos/viz/wall_scene.hpp"
 #include "haptos/wire/telemetry_frame.hpp"
 
 namespace haptos::viz {
 
-// What stays fixed over a stream: the robot and the wall (the tool parameters telemetry lacks).
+// What stays fixed over a stream: the robot and the tools' parameters telemetry lacks.
 struct TelemetrySceneModel {
   RobotModel robot;
-  WallGeometry wall;  // drawn while tool_id is the wall tool's
+  WallGeometry wall;                        // drawn while tool_id is the wall tool's
+  ToolParams params = tool_param_defaults();  // the other tools' (tool_params.hpp)
 };
 
-// What the overlay knows beyond the frame.
+// What the scene knows beyond the frame.
 struct TelemetryContext {
   std::uint64_t t0_ns = 0;  // the overlay's time zero (the recording's first telemetry frame)
   std::string last_event;   // text of the last fault event before this frame; empty: none
+  // Earlier frames, oldest first, at most kTrailMaxFrames over kTrailWindow_s (tool_scene.hpp):
+  // the trails of the shift knob and of the PHANToM's tip and teacher.
+  std::vector<wire::TelemetryFrame> trail;
+  // The first frame of the current tool's active run (the dumbbell's workspace box centre).
+  std::optional<wire::TelemetryFrame> run_start;
 };
 
 struct FrameView {
@@ -59,7 +66,16 @@ std::string telemetry_overlay_text(const TelemetrySceneModel& model,
                                    const wire::TelemetryFrame& frame,
                                    const TelemetryContext& context);
 
+// The camera preset (view.preset) frames the tool's geometry and the handle for a tool with a
+// scene, the whole scene otherwise; view.camera overrides it.
 Scene telemetry_scene(const TelemetrySceneModel& model, const wire::TelemetryFrame& frame,
                       const TelemetryContext& context, const FrameView& view);
+
+// The trail and run start of frame `index` of a sorted sequence (a recording), as
+// TelemetryContext holds them: frames within kTrailWindow_s before it, evenly thinned to at most
+// kTrailMaxFrames; the first frame of the run of frames with its tool in an active state
+// (ARMED or ACTIVE) that leads to it.
+void set_trail(TelemetryContext& context, const std::vector<wire::TelemetryFrame>& frames,
+               std::size_t index);
 
 }  // namespace haptos::viz

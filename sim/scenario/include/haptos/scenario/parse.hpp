@@ -35,5 +35,7 @@ class ScenarioError : public std::runtime_error {
 [[nodiscard]] const char* fault_code_name(std::uint16_t code) noexcept;
 // Tools haptos-fw knows by CLI name (servo_config: idle = 1, gravity = 2, wall = 3).
 [[nodiscard]] std::optional<std::uint16_t> tool_id_from_name(std::string_view name) noexcept;
+// The firmware's tool names in table order, comma-separated (for error messages).
+[[nodiscard]] std::string tool_names();
 
 }  // namespace haptos::scenario

@@ -1,0 +1,20 @@
+# The emulated UR5e controller (README.md): the arm, registers, modes and protections, the shipped
+# URScript program's behaviour, and an RTDE server UR's own clients can talk to; haptos-ursim
+# serves it. Host side (STL, Eigen, exceptions); the wire codec is the board's (boards/ur5e).
+haptos_host_library(haptos_sim_rtde
+  SOURCES
+    src/ur5e_controller.cpp
+    src/variables.cpp
+    src/rtde_session.cpp
+    src/rtde_server.cpp
+  DEPS haptos_ur5e_rtde haptos_sim_plant)
+target_include_directories(haptos_sim_rtde PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+if(HAPTOS_PLATFORM STREQUAL "host")
+  find_package(CLI11 REQUIRED)
+  haptos_executable(haptos-ursim SOURCES src/ursim_main.cpp DEPS haptos_sim_rtde CLI11::CLI11)
+  target_compile_definitions(haptos-ursim PRIVATE
+    HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
+  # As for haptos-fw (boards/linux): a false positive inside CLI11's inlined string splitting.
+  target_compile_options(haptos-ursim PRIVATE -Wno-null-dereference)
+endif()
