@@ -42,6 +42,14 @@ constexpr std::size_t kRampRows = 25;
 // plant is that torque as the mean of two 1 ms sub-cycles, rounded to 1 µN·m on the wire, applied
 // over the next 2 ms while the arm moves. 0.01 N·m is 0.05 % of the shoulder's 20 N·m.
 constexpr double kTorqueTol_Nm = 0.01;
+// The frictionless plant coasts once the torque is in (what the ramp lets through unbalanced
+// stays in it: 0.3 rad in about 0.35 s) and drifts into the supervisor's soft-limit and
+// singularity fields, which add torque on purpose (a clean-clone run once saw 21 N·m of them):
+// g(q) alone is compared while every joint is within this of where torque mode began, over at
+// least kMinComparedRows packages (179-190 measured). When the firmware arms depends on the wall clock (the
+// arm request goes out when telemetry shows idle), so the window is found in the run itself.
+constexpr double kComparedDrift_rad = 0.3;
+constexpr std::size_t kMinComparedRows = 100;  // 0.2 s at 500 Hz
 // Controller gravity on, the tool adds nothing (the UR5e model has no friction): the arm holds by
 // the controller alone; 10 µrad allows for the firmware's rounding of a zero torque plus
 // integration error over 3 s, far below one count of any real UR encoder (~ 0.1 mrad).
@@ -228,17 +236,27 @@ TEST(Ur5eGravityHil, TheFirmwaresGravityTorqueReachesThePlant) {
   ASSERT_LT(first + kRampRows, run.rows.size());
   double worst_Nm = 0.0;
   std::size_t torque_rows = 0;
+  std::size_t compared_rows = 0;
+  bool near_start = true;
   for (std::size_t i = first + kRampRows; i < run.rows.size(); ++i) {
     const std::vector<double>& r = run.rows[i];
     torque_rows += r[kTorqueMode] == 1.0 ? 1U : 0U;
     for (std::size_t j = 0; j < kJoints; ++j) {
+      near_start = near_start && std::abs(r[kQ + j] - run.rows[first][kQ + j]) <= kComparedDrift_rad;
+    }
+    if (!near_start) {
+      continue;
+    }
+    ++compared_rows;
+    for (std::size_t j = 0; j < kJoints; ++j) {
       worst_Nm = std::max(worst_Nm, std::abs(r[kCommand + j] - r[kGravity + j]));
     }
   }
+  EXPECT_GE(compared_rows, kMinComparedRows) << "the arm left the start pose too soon";
   const double torque_mode_s = static_cast<double>(torque_rows) * kPeriod_s;
   std::printf("ur5e gravity over RTDE (controller gravity off): %.3f s in torque mode, "
-              "max |tau_cmd - g(q)| = %.6f N·m\n",
-              torque_mode_s, worst_Nm);
+              "max |tau_cmd - g(q)| = %.6f N·m over %zu packages near the start pose\n",
+              torque_mode_s, worst_Nm, compared_rows);
   RecordProperty("max_torque_error_Nm", std::to_string(worst_Nm));
   EXPECT_GE(torque_mode_s, kMinTorqueMode_s);
   EXPECT_LT(worst_Nm, kTorqueTol_Nm);
