@@ -19,7 +19,6 @@ using robot::QForce;
 using robot::QPos;
 
 constexpr std::uint32_t kInitialized = 1;
-constexpr std::size_t kToolMemoryAlign_B = 8;  // ToolState::memory is alignas(8) (tool.hpp)
 
 // The storage is 8-aligned (CouplingMemory), so the view through void* is sound; a direct
 // reinterpret_cast from unsigned char* trips -Wcast-align on the Cortex-M build.
@@ -29,14 +28,8 @@ CouplingState* state_in(CouplingMemory& mem) noexcept {
   return std::launder(static_cast<CouplingState*>(storage_of(mem)));
 }
 
-// runtime::tool_memory<CouplingMemory>'s view, through void* for the same reason (tool.hpp's
-// reinterpret_cast fails -Wcast-align on arm-none-eabi); the same checks.
 CouplingMemory& memory_of(ToolState& state) noexcept {
-  static_assert(std::is_trivially_copyable_v<CouplingMemory> &&
-                std::is_trivially_default_constructible_v<CouplingMemory>);
-  static_assert(sizeof(CouplingMemory) <= runtime::kToolMemoryBytes);
-  static_assert(alignof(CouplingMemory) <= kToolMemoryAlign_B);
-  return *std::launder(static_cast<CouplingMemory*>(static_cast<void*>(state.memory.data())));
+  return runtime::tool_memory<CouplingMemory>(state);
 }
 
 coupling::QGain milli_gain(std::int32_t milli) noexcept {

@@ -1,7 +1,6 @@
 // The shift tool: the torus controller with the H pattern's generalized force (shift_tool.hpp).
 #include "haptos/tools/shift/shift_tool.hpp"
 
-#include <cstring>
 #include <type_traits>
 
 #include "haptos/robot/robot_data.hpp"
@@ -147,16 +146,9 @@ void shift_tool_step(const runtime::ToolInput& in, runtime::ToolState& state,
   if (!shift_config(state.params, cfg)) {
     return;  // params_ok admits only valid sets; the defaults are one
   }
-  // The private state is copied in and back (about 100 bytes) rather than viewed in place through
-  // runtime::tool_memory<T>, whose cast of the byte array to a struct with 4-byte members fails
-  // -Wcast-align on the Cortex-M4 build; all-zero bytes are still "just selected".
-  static_assert(std::is_trivially_copyable_v<ShiftMemory> && sizeof(ShiftMemory) <= runtime::kToolMemoryBytes,
-                "the shift tool's memory is plain data within the tool's block");
-  ShiftMemory memory;
-  std::memcpy(&memory, state.memory.data(), sizeof(memory));
+  ShiftMemory& memory = runtime::tool_memory<ShiftMemory>(state);
   ShiftOut out;
   shift_control(cfg, in, memory, out, tau_Nm);
-  std::memcpy(state.memory.data(), &memory, sizeof(memory));
   auto& w = state.words;
   w[kShiftStateTheta1_urad] = safety::to_micro(out.torus.closest.theta.theta1_rad);
   w[kShiftStateTheta2_urad] = safety::to_micro(out.torus.closest.theta.theta2_rad);

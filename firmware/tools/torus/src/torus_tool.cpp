@@ -1,7 +1,6 @@
 // The torus tool: wire parameters to TorusParams, torus_control with no bias, state words.
 #include "haptos/tools/torus/torus_tool.hpp"
 
-#include <new>
 #include <type_traits>
 
 #include "haptos/safety/wire_units.hpp"
@@ -24,19 +23,8 @@ constexpr std::size_t kFirstInToolTable = kCompensationParams;
 QPos mm_to_m(std::int32_t mm) { return safety::from_wire<QPos>(mm, kMilliPerUnit); }
 QGain milli_to_unit(std::int32_t milli) { return safety::from_wire<QGain>(milli, kMilliPerUnit); }
 
-// The tool's memory viewed as TorusToolMemory, under runtime::tool_memory's conditions (a
-// trivially copyable aggregate with a trivial destructor: implicit-lifetime, so the block's
-// bytes provide its storage; all-zero bytes are "just selected"). Not tool_memory itself: its
-// reinterpret_cast from unsigned char* trips arm-none-eabi's -Wcast-align (an error with -Werror)
-// for any type aligned above 1 although the block is alignas(8); through void* it does not.
 TorusToolMemory& torus_memory(runtime::ToolState& state) {
-  static_assert(std::is_trivially_copyable_v<TorusToolMemory> &&
-                    std::is_aggregate_v<TorusToolMemory> &&
-                    std::is_trivially_destructible_v<TorusToolMemory>,
-                "tool memory holds plain data");
-  static_assert(sizeof(TorusToolMemory) <= runtime::kToolMemoryBytes, "fits the tool's memory");
-  static_assert(alignof(TorusToolMemory) <= alignof(runtime::ToolState), "aligned by the block");
-  return *std::launder(static_cast<TorusToolMemory*>(static_cast<void*>(state.memory.data())));
+  return runtime::tool_memory<TorusToolMemory>(state);
 }
 
 WireParams default_wire() {
