@@ -44,3 +44,6 @@ haptos_script_test(hil.lockstep_determinism
           ${CMAKE_CURRENT_BINARY_DIR}/out/determinism
   LABELS hil
   TIMEOUT 300)
+
+add_subdirectory(ur5e)
+add_subdirectory(phantom10a)

@@ -1,0 +1,2 @@
+# HIL tests for the PHANToM 1.0A (issue 9): haptos-fw against haptos-simboard in lockstep, one
+# CTest per scenario in sim/scenarios/phantom10a/.
