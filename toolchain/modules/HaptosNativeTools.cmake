@@ -4,15 +4,36 @@
 include_guard(GLOBAL)
 include(ExternalProject)
 
+#
+# HAPTOS_NATIVE_TOOLS_DIR names a native build of this tree (the host preset's build/host) whose
+# generators a cross build uses instead of configuring its own copy: `./haptos test` builds host
+# first and passes it to the cross presets, so the generators are compiled once, not four times.
+# That build is brought up to date (its generator targets only) before the cross build uses it.
+set(HAPTOS_NATIVE_TOOLS_DIR "" CACHE PATH
+    "A native build of this tree whose host/tools generators a cross build uses (empty: its own)")
+set(_haptos_native_tool_targets haptos-modelgen haptos-model-reference haptos-fxvectors)
+
 if(CMAKE_CROSSCOMPILING)
-  set(HAPTOS_NATIVE_DIR ${CMAKE_BINARY_DIR}/native)
-  ExternalProject_Add(haptos_native_tools
-    SOURCE_DIR ${PROJECT_SOURCE_DIR}
-    BINARY_DIR ${HAPTOS_NATIVE_DIR}
-    CMAKE_ARGS -DHAPTOS_TOOLS_ONLY=ON -DCMAKE_BUILD_TYPE=Release
-    INSTALL_COMMAND ""
-    BUILD_ALWAYS ON
-    USES_TERMINAL_BUILD ON)
+  if(HAPTOS_NATIVE_TOOLS_DIR)
+    if(NOT EXISTS ${HAPTOS_NATIVE_TOOLS_DIR}/CMakeCache.txt)
+      message(FATAL_ERROR "HAPTOS_NATIVE_TOOLS_DIR=${HAPTOS_NATIVE_TOOLS_DIR} is not a configured "
+                          "build directory (no CMakeCache.txt)")
+    endif()
+    set(HAPTOS_NATIVE_DIR ${HAPTOS_NATIVE_TOOLS_DIR})
+    add_custom_target(haptos_native_tools
+      COMMAND ${CMAKE_COMMAND} --build ${HAPTOS_NATIVE_DIR} --target ${_haptos_native_tool_targets}
+      COMMENT "Generators from ${HAPTOS_NATIVE_DIR}"
+      USES_TERMINAL)
+  else()
+    set(HAPTOS_NATIVE_DIR ${CMAKE_BINARY_DIR}/native)
+    ExternalProject_Add(haptos_native_tools
+      SOURCE_DIR ${PROJECT_SOURCE_DIR}
+      BINARY_DIR ${HAPTOS_NATIVE_DIR}
+      CMAKE_ARGS -DHAPTOS_TOOLS_ONLY=ON -DCMAKE_BUILD_TYPE=Release
+      INSTALL_COMMAND ""
+      BUILD_ALWAYS ON
+      USES_TERMINAL_BUILD ON)
+  endif()
 endif()
 
 # A tool target must place its program in ${PROJECT_BINARY_DIR}/host/tools
