@@ -21,10 +21,15 @@
 
 // The bodies of those loops inline into the kernel (as the loops they replace were) when
 // optimising for speed; a size-optimised MCU image keeps them as the compiler chooses.
+// HAPTOS_FX_FLATTEN marks a whole kernel (the LDLᵀ factor and solve) whose every call, down to
+// bit_width and saturate, belongs inline: the unrolled 6x6 factor is large enough that the
+// compiler's size budget would otherwise call those one-instruction helpers out of line.
 #if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
 #define HAPTOS_FX_INLINE __attribute__((always_inline))
+#define HAPTOS_FX_FLATTEN __attribute__((flatten))
 #else
 #define HAPTOS_FX_INLINE
+#define HAPTOS_FX_FLATTEN
 #endif
 
 namespace haptos::fx {
@@ -119,31 +124,53 @@ struct Bfp {
   return bits - static_cast<int>(std::bit_width(top));
 }
 
+// x 2^s rounded (ties away from zero) for a result known to fit an int32: scale_pow2_sat (q.hpp)
+// without its saturation, inline in the unrolled loops. Only x = 0 comes with s >= 32.
+[[nodiscard]] HAPTOS_FX_INLINE constexpr std::int32_t mantissa_shift(std::int64_t x,
+                                                                     int s) noexcept {
+  constexpr int kInt32Bits = 32;
+  if (s >= 0) {
+    return s >= kInt32Bits ? 0 : static_cast<std::int32_t>(x * (std::int64_t{1} << s));
+  }
+  return -s > kMaxRightShift ? 0 : static_cast<std::int32_t>(round_shift(x, -s));
+}
+
 // The vector c_i = v_i 2^-e_i (v in any Q format) as a normalised Bfp; false for the zero vector.
 // Only the first n entries are read; the rest of `out` is zero.
+// (The entries as a plain array: a caller that holds them so, a robot's JointArray, then needs
+// no copy, whose element-wise stores and block reload a PC cannot forward.)
 template <std::size_t N, int kF, typename Count = std::size_t>
-[[nodiscard]] constexpr bool to_bfp(const Vec<N, Q<kF>>& v, const std::array<int, N>& e,
+[[nodiscard]] constexpr bool to_bfp(const std::array<Q<kF>, N>& v, const std::array<int, N>& e,
                                     Bfp<N>& out, Count n = N) noexcept {
   bool any_nonzero = false;
   int top = 0;  // the largest bit_width(v_i) - e_i
   for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
-    const int bits = static_cast<int>(std::bit_width(magnitude(v.e[i].raw)));
+    const int bits = static_cast<int>(std::bit_width(magnitude(v[i].raw)));
     if (bits != 0 && (!any_nonzero || bits - e[i] > top)) {
       top = bits - e[i];
       any_nonzero = true;
     }
   });
   out.exp2 = 0;
-  out.m.fill(0);
   if (!any_nonzero) {
+    out.m.fill(0);
     return false;
   }
   const int shift = kBfpMantissaBits - top;
-  for_each_index(
-      n, [&](auto i) HAPTOS_FX_INLINE { out.m[i] = scale_pow2_sat(v.e[i].raw, shift - e[i]); });
+  // bit_width(v_i) - e_i <= top: |m_i| <= 2^29 needs no saturation. Each entry of the storage is
+  // written once (zero past n) rather than cleared first, so that the unrolled loops keep the
+  // mantissas in registers.
+  for_each_index(Dim<N>{}, [&](auto i) HAPTOS_FX_INLINE {
+    out.m[i] = i < n ? mantissa_shift(v[i].raw, shift - e[i]) : 0;
+  });
   // c_i = raw 2^-F 2^-e_i = m_i 2^-shift 2^-F = m_i 2^(exp2 - 30)
   out.exp2 = kQ30Bits - shift - kF;
   return true;
+}
+template <std::size_t N, int kF, typename Count = std::size_t>
+[[nodiscard]] constexpr bool to_bfp(const Vec<N, Q<kF>>& v, const std::array<int, N>& e,
+                                    Bfp<N>& out, Count n = N) noexcept {
+  return to_bfp(v.e, e, out, n);
 }
 
 // The same vector with each entry times 2^-e_i, renormalised to one exponent.
@@ -253,13 +280,21 @@ template <std::size_t N>
 }
 
 // Entry i times 2^-e_i, in the format QOut, saturating; entries past n are zero.
+// Into a plain array, each entry of its storage written once.
+template <QFormat QOut, std::size_t N, typename Count = std::size_t>
+constexpr void from_bfp_to(const Bfp<N>& v, const std::array<int, N>& e, Count n,
+                           std::array<QOut, N>& out) noexcept {
+  for_each_index(Dim<N>{}, [&](auto i) HAPTOS_FX_INLINE {
+    out[i] =
+        i < n ? QOut::from_raw(scale_pow2_sat(v.m[i], v.exp2 - kQ30Bits - e[i] + QOut::kFracBits))
+              : QOut{};
+  });
+}
 template <QFormat QOut, std::size_t N, typename Count = std::size_t>
 [[nodiscard]] constexpr Vec<N, QOut> from_bfp(const Bfp<N>& v, const std::array<int, N>& e,
                                               Count n = N) noexcept {
   Vec<N, QOut> out;
-  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
-    out.e[i] = QOut::from_raw(scale_pow2_sat(v.m[i], v.exp2 - kQ30Bits - e[i] + QOut::kFracBits));
-  });
+  from_bfp_to(v, e, n, out.e);
   return out;
 }
 

@@ -20,7 +20,13 @@
 // With the block size as a Dim<n> (a robot's joint count) every loop is unrolled and the factor
 // lives in registers until it is stored: the same numbers, bit for bit, about a fifth faster for
 // a 6x6 on a PC (tests/bench/firmware/robot_bench.cpp, minv_v), where the factor and the solve
-// are bound by the latency of their dependent steps rather than by their arithmetic.
+// are bound by the latency of their dependent steps rather than by their arithmetic. Three more
+// things cost as much as the arithmetic there (measured with perf on minv_v): clearing and copying
+// the whole storage (a PC runs those as microcoded string instructions), helpers such as
+// bit_width and saturate called out of line once the unrolled 6x6 exceeded the compiler's inline
+// budget (HAPTOS_FX_FLATTEN), and a copy of b and x through an fx::Vec, whose element stores a
+// block load cannot forward (the array overloads of ldlt_solve). Without them a 3x3 factor and
+// solve take about 0.6 of the time and a 6x6 about 0.85, with the same bits.
 #pragma once
 
 #include <array>
@@ -87,11 +93,23 @@ inline constexpr int kReciprocalBits = 31;  // m > 2^31: 32 significant bits
 #endif
 }
 
+// a - l c in wrapping two's complement. For an SPD input no term or sum leaves int64 (|L_ik C_jk|
+// <= 1 in Q60); an indefinite one that passes the scaling test can make them wrap before a pivot
+// fails, and that must stay defined behaviour (the same bits as the plain expression otherwise).
+[[nodiscard]] HAPTOS_FX_INLINE constexpr std::int64_t sub_product(std::int64_t a, std::int64_t l,
+                                                                  std::int32_t c) noexcept {
+  return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) -
+                                   static_cast<std::uint64_t>(l) * static_cast<std::uint64_t>(c));
+}
+
 // round(x 2^-30), ties away from zero, for |x| < 2^62 (every sum of the factorisation).
 [[nodiscard]] constexpr std::int64_t round_q60_to_q30(std::int64_t x) noexcept {
   constexpr int kSignShift = 63;
   constexpr std::int64_t kHalf = std::int64_t{1} << (kQ30Bits - 1);
-  return (x + kHalf + (x >> kSignShift)) >> kQ30Bits;
+  // (wrapping, as sub_product: only a sum of an indefinite input comes near 2^63)
+  const std::uint64_t up = static_cast<std::uint64_t>(x) + static_cast<std::uint64_t>(kHalf) +
+                           static_cast<std::uint64_t>(x >> kSignShift);
+  return static_cast<std::int64_t>(up) >> kQ30Bits;
 }
 }  // namespace detail
 
@@ -105,6 +123,13 @@ struct LdltFactor {
 };
 
 namespace detail {
+// The row length of the factorisation's local arrays: the block's for a Dim<k> (a 3-joint arm
+// in 6-joint storage keeps 3x3 arrays, all in registers), the storage's for a run-time count.
+template <std::size_t N, typename Count>
+inline constexpr std::size_t kBlockStorage = N;
+template <std::size_t N, std::size_t kN>
+inline constexpr std::size_t kBlockStorage<N, Dim<kN>> = kN;
+
 // Equilibrates and factors the leading n x n block of `a` (lower triangle read) into f, which
 // comes in zeroed; a failure raises kSingular and returns why. The scaled
 // S_ij = A_ij 2^(30 - F - e_i - e_j) (spd.hpp) is formed directly in Q60, where the shift is never
@@ -112,11 +137,13 @@ namespace detail {
 // n is a std::size_t or a Dim<k> (bfp.hpp: for_each_index): the same arithmetic either way. The
 // factor is built in local arrays (registers for a Dim) and stored once at the end.
 template <std::size_t N, int kF, typename Count>
-[[nodiscard]] constexpr SolveStatus ldlt_scaled(const Mat<N, N, Q<kF>>& a, Count n,
-                                                LdltFactor<N>& f, Q30 pivot_min_rel) noexcept {
+[[nodiscard]] HAPTOS_FX_FLATTEN constexpr SolveStatus ldlt_scaled(const Mat<N, N, Q<kF>>& a,
+                                                                  Count n, LdltFactor<N>& f,
+                                                                  Q30 pivot_min_rel) noexcept {
   constexpr int kQ60Shift = kQ30Bits + kSpdTopBits - kF;  // S_ij in Q60: A_ij << (this - e_i - e_j)
   constexpr int kOverTwoBits = 2 * kQ30Bits + 2;          // |S_ij| >= 2^61 in Q60: S_ij >= 2
-  std::array<int, N> exp2{};
+  constexpr std::size_t B = kBlockStorage<N, Count>;      // the local arrays' row length
+  std::array<int, B> exp2{};
   const bool diagonal_positive = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
     if (a(i, i).raw <= 0) {
       return false;
@@ -129,45 +156,47 @@ template <std::size_t N, int kF, typename Count>
     raise(Status::kSingular);
     return SolveStatus::kNotPositiveDefinite;
   }
-  std::array<std::int64_t, N * N> s60{};  // S, lower triangle, row-major
+  std::array<std::int64_t, B * B> s60{};  // S, lower triangle, row-major
   std::int32_t top = 0;                   // max S_ii in Q30 (the pivot floor)
-  const bool scaled = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
-    const bool row_scaled = for_each_index_while(count_through(i), [&](auto j) HAPTOS_FX_INLINE {
+  // The shift lies in [28, 60] for any int32 diagonal (e_i in [-F/2, (32 - F)/2]), so every
+  // entry is shifted, zero or not, and one test after the loop finds any |S_ij| >= 2 (a zero
+  // entry, which may come with a large shift, counts no bits).
+  int widest = 0;  // max over nonzero entries of bit_width(|A_ij|) + shift
+  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
+    for_each_index(count_through(i), [&](auto j) HAPTOS_FX_INLINE {
       const int shift = kQ60Shift - exp2[i] - exp2[j];
       const int bits = static_cast<int>(std::bit_width(magnitude(a(i, j).raw)));
-      if (bits != 0 && bits + shift >= kOverTwoBits) {
-        return false;
-      }
-      // A zero entry may come with any shift (tiny diagonals): it stays zero without one.
-      s60[i * N + j] =
-          bits == 0 ? 0
-                    : static_cast<std::int64_t>(static_cast<std::uint64_t>(a(i, j).raw) << shift);
-      return true;
+      const int width = bits == 0 ? 0 : bits + shift;
+      widest = width > widest ? width : widest;
+      s60[i * B + j] =
+          static_cast<std::int64_t>(static_cast<std::uint64_t>(std::int64_t{a(i, j).raw}) << shift);
     });
-    const auto s_ii = static_cast<std::int32_t>(round_q60_to_q30(s60[i * N + i]));
+    const auto s_ii = static_cast<std::int32_t>(round_q60_to_q30(s60[i * B + i]));
     top = s_ii > top ? s_ii : top;
-    return row_scaled;
   });
-  if (!scaled) {
+  if (widest >= kOverTwoBits) {
     raise(Status::kSingular);
     return SolveStatus::kNotPositiveDefinite;
   }
   const std::int64_t floor_q60 = std::int64_t{top} * pivot_min_rel.raw;
-  std::array<std::int32_t, N * N> c{};  // C = L D, lower triangle, row-major
-  std::array<PivotReciprocal, N> d_inv{};
+  std::array<std::int32_t, B * B> c{};  // C = L D, lower triangle, row-major
+  std::array<PivotReciprocal, B> d_inv{};
   SolveStatus st = SolveStatus::kOk;
   const bool factored = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
-    std::array<std::int64_t, N> l_row{};  // L_ik = C_ik / D_k, Q30 in int64
+    std::array<std::int64_t, B> l_row{};  // L_ik = C_ik / D_k, Q30 in int64
     // S_ij - Σ L_ik C_jk in Q60 for j < i (C_ij, L_ij), then for j = i (the pivot);
     // |L_ik C_jk| = |L_ik L_jk| D_k <= sqrt(S_ii S_jj) <= 1.
     for_each_index(i, [&](auto j) HAPTOS_FX_INLINE {
-      std::int64_t acc = s60[i * N + j];
-      for_each_index(j, [&](auto k) HAPTOS_FX_INLINE { acc -= l_row[k] * c[j * N + k]; });
+      std::int64_t acc = s60[i * B + j];
+      for_each_index(
+          j, [&](auto k) HAPTOS_FX_INLINE { acc = sub_product(acc, l_row[k], c[j * B + k]); });
       l_row[j] = mul_reciprocal(acc, d_inv[j]);
-      c[i * N + j] = saturate(round_q60_to_q30(acc));
+      c[i * B + j] = saturate(round_q60_to_q30(acc));
     });
-    std::int64_t pivot_q60 = s60[i * N + i];
-    for_each_index(i, [&](auto k) HAPTOS_FX_INLINE { pivot_q60 -= l_row[k] * c[i * N + k]; });
+    std::int64_t pivot_q60 = s60[i * B + i];
+    for_each_index(i, [&](auto k) HAPTOS_FX_INLINE {
+      pivot_q60 = sub_product(pivot_q60, l_row[k], c[i * B + k]);
+    });
     st = check_pivot(pivot_q60, floor_q60);
     const std::int32_t d_raw = saturate(round_q60_to_q30(pivot_q60));
     if (st == SolveStatus::kOk && d_raw == 0) {
@@ -179,19 +208,33 @@ template <std::size_t N, int kF, typename Count>
     if (st != SolveStatus::kOk) {
       return false;
     }
-    c[i * N + i] = d_raw;
+    c[i * B + i] = d_raw;
     d_inv[i] = pivot_reciprocal(d_raw);
     return true;
   });
   if (!factored) {
     return st;
   }
-  for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
-    for_each_index(count_through(i),
-                   [&](auto j) HAPTOS_FX_INLINE { f.c(i, j) = Q30::from_raw(c[i * N + j]); });
+  // Every entry of the storage once, element by element (the local arrays are zero past the
+  // block and above the diagonal): no bulk clear or copy first, which a PC runs as microcoded
+  // string instructions that cost more than a 3x3 factorisation.
+  for_each_index(Dim<N>{}, [&](auto i) HAPTOS_FX_INLINE {
+    constexpr bool kRowInBlock = decltype(i)::value < B;
+    for_each_index(Dim<N>{}, [&](auto j) HAPTOS_FX_INLINE {
+      if constexpr (kRowInBlock && decltype(j)::value < B) {
+        f.c(i, j) = Q30::from_raw(c[i * B + j]);
+      } else {
+        f.c(i, j) = Q30{};
+      }
+    });
+    if constexpr (kRowInBlock) {
+      f.exp2[i] = exp2[i];
+      f.d_inv[i] = d_inv[i];
+    } else {
+      f.exp2[i] = 0;
+      f.d_inv[i] = PivotReciprocal{};
+    }
   });
-  f.exp2 = exp2;
-  f.d_inv = d_inv;
   return SolveStatus::kOk;
 }
 
@@ -200,10 +243,7 @@ constexpr SolveStatus ldlt_factor_count(const Mat<N, N, Q<kF>>& a, Count n, Ldlt
                                         Q30 pivot_min_rel) noexcept {
   static_assert(N <= kMaxDim, "ldlt_factor: up to kMaxDim");
   f.n = n;
-  f.c = Mat<N, N, Q30>{};
-  f.exp2 = std::array<int, N>{};
-  f.d_inv = std::array<detail::PivotReciprocal, N>{};
-  f.status = detail::ldlt_scaled(a, n, f, pivot_min_rel);
+  f.status = detail::ldlt_scaled(a, n, f, pivot_min_rel);  // stores all of f when it succeeds
   if (f.status != SolveStatus::kOk) {
     f.c = Mat<N, N, Q30>{};
     f.exp2 = std::array<int, N>{};
@@ -213,25 +253,22 @@ constexpr SolveStatus ldlt_factor_count(const Mat<N, N, Q<kF>>& a, Count n, Ldlt
 }
 
 template <QFormat QOut, std::size_t N, int kF, typename Count>
-constexpr SolveStatus ldlt_solve_count(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b, Count n,
-                                       Vec<N, QOut>& x) noexcept {
-  x = Vec<N, QOut>{};
-  if (f.status != SolveStatus::kOk) {
+HAPTOS_FX_FLATTEN constexpr SolveStatus ldlt_solve_count(const LdltFactor<N>& f,
+                                                         const std::array<Q<kF>, N>& b, Count n,
+                                                         std::array<QOut, N>& x) noexcept {
+  Bfp<N> rhs;
+  if (f.status != SolveStatus::kOk || !to_bfp(b, f.exp2, rhs, n)) {
+    x = std::array<QOut, N>{};
     return f.status;
   }
-  Bfp<N> rhs;
-  if (!to_bfp(b, f.exp2, rhs, n)) {
-    return SolveStatus::kOk;
-  }
-  const auto divide = [&f](std::int64_t acc, std::size_t i) {
-    return mul_reciprocal(acc, f.d_inv[i]);
-  };
+  const auto divide = [&f](std::int64_t acc, std::size_t i)
+                          HAPTOS_FX_INLINE { return mul_reciprocal(acc, f.d_inv[i]); };
   Bfp<N> du = forward_substitute(f.c, rhs, n, divide);
   for_each_index(n, [&](auto i) HAPTOS_FX_INLINE {
     du.m[i] =
         static_cast<std::int32_t>(round_shift(std::int64_t{f.c(i, i).raw} * du.m[i], kQ30Bits));
   });
-  x = from_bfp<QOut>(backward_substitute(f.c, du, n, divide), f.exp2, n);
+  from_bfp_to(backward_substitute(f.c, du, n, divide), f.exp2, n, x);
   return SolveStatus::kOk;
 }
 }  // namespace detail
@@ -266,21 +303,32 @@ constexpr SolveStatus ldlt_factor(const Mat<N, N, Q<kF>>& a, LdltFactor<N>& f,
 // x = A⁻¹ b in the format QOut (saturating) for the block the factor covers: entries of b past
 // f.n are not read, those of x are zero. A failed factor gives x = 0 and returns its status.
 template <QFormat QOut, std::size_t N, int kF>
+constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const std::array<Q<kF>, N>& b,
+                                 std::array<QOut, N>& x) noexcept {
+  return detail::ldlt_solve_count(f, b, f.n < N ? f.n : N, x);
+}
+template <QFormat QOut, std::size_t N, int kF>
 constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b,
                                  Vec<N, QOut>& x) noexcept {
-  return detail::ldlt_solve_count(f, b, f.n < N ? f.n : N, x);
+  return ldlt_solve(f, b.e, x.e);
 }
 
 // The same with the block size of the factor known at compile time (the same x, bit for bit);
 // a factor of another size is solved as by the run-time form.
+// (On plain arrays, b and x in the same storage size as the factor: a robot's JointArray.)
 template <QFormat QOut, std::size_t N, int kF, std::size_t kN>
-constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b, Dim<kN> n,
-                                 Vec<N, QOut>& x) noexcept {
+constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const std::array<Q<kF>, N>& b, Dim<kN> n,
+                                 std::array<QOut, N>& x) noexcept {
   static_assert(kN <= N, "ldlt_solve: the block must fit the storage");
   if (f.n != kN) {
     return ldlt_solve(f, b, x);
   }
   return detail::ldlt_solve_count(f, b, n, x);
+}
+template <QFormat QOut, std::size_t N, int kF, std::size_t kN>
+constexpr SolveStatus ldlt_solve(const LdltFactor<N>& f, const Vec<N, Q<kF>>& b, Dim<kN> n,
+                                 Vec<N, QOut>& x) noexcept {
+  return ldlt_solve(f, b.e, n, x.e);
 }
 
 }  // namespace haptos::fx

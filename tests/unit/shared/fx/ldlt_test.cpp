@@ -8,6 +8,7 @@
 // MCU image runs the split and the self-test compares its results with the host's exactly.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -127,6 +128,65 @@ TEST_F(FxLdltTest, LeadingBlockFactorIsTheSmallFactor) {
     for (std::size_t i = kSmall; i < kBig; ++i) {
       ASSERT_EQ(x6[i], Q20::zero()) << "trial " << t << " entry " << i;
     }
+  }
+  EXPECT_EQ(sticky(), Status::kNone);
+}
+
+// The factor writes every entry of its storage (ldlt.hpp stores it once instead of clearing it
+// first): a 3x3 block factored into storage that held a 6x6 factor, by the run-time and the
+// compile-time block size, equals a factor into fresh storage bit for bit (tolerance zero), zero
+// past the block; the solve on plain arrays, in place (x in b's storage), gives the Vec solution.
+TEST_F(FxLdltTest, AFactorOverwritesAllOfAStaleStorageAndArraysSolveInPlace) {
+  Rng rng(kSeed + 99);
+  constexpr std::size_t kSmall = 3;
+  constexpr std::size_t kBig = 6;
+  for (int t = 0; t < 100; ++t) {
+    const testing::MatD<kBig> big = testing::random_spd<kBig>(rng, 10.0, 1e3);
+    const testing::MatD<kSmall> small = testing::random_spd<kSmall>(rng, 10.0, 1e3);
+    Mat<kBig, kBig, Q24> a_big;
+    Mat<kBig, kBig, Q24> a_small;
+    for (std::size_t i = 0; i < kBig; ++i) {
+      for (std::size_t j = 0; j < kBig; ++j) {
+        a_big(i, j) = Q24::from_double(big[i][j]);
+        a_small(i, j) = i < kSmall && j < kSmall ? Q24::from_double(small[i][j])
+                                                 : Q24::from_raw(static_cast<std::int32_t>(rng()));
+      }
+    }
+    LdltFactor<kBig> fresh;
+    ASSERT_EQ(ldlt_factor_leading(a_small, kSmall, fresh), SolveStatus::kOk);
+    LdltFactor<kBig> stale_run;
+    LdltFactor<kBig> stale_dim;
+    ASSERT_EQ(ldlt_factor(a_big, stale_run), SolveStatus::kOk);
+    ASSERT_EQ(ldlt_factor(a_big, stale_dim), SolveStatus::kOk);
+    ASSERT_EQ(ldlt_factor_leading(a_small, kSmall, stale_run), SolveStatus::kOk);
+    ASSERT_EQ(ldlt_factor_leading(a_small, Dim<kSmall>{}, stale_dim), SolveStatus::kOk);
+    for (const LdltFactor<kBig>* f : {&stale_run, &stale_dim}) {
+      ASSERT_EQ(f->n, kSmall);
+      ASSERT_EQ(f->exp2, fresh.exp2) << "trial " << t;
+      for (std::size_t i = 0; i < kBig; ++i) {
+        ASSERT_EQ(f->d_inv[i].m, fresh.d_inv[i].m) << "trial " << t << " pivot " << i;
+        ASSERT_EQ(f->d_inv[i].shift, fresh.d_inv[i].shift) << "trial " << t << " pivot " << i;
+        for (std::size_t j = 0; j < kBig; ++j) {
+          ASSERT_EQ(f->c(i, j), fresh.c(i, j)) << "trial " << t << " C(" << i << "," << j << ")";
+          if (i >= kSmall || j > i) {
+            ASSERT_EQ(f->c(i, j), Q30::zero()) << "trial " << t << " C(" << i << "," << j << ")";
+          }
+        }
+      }
+    }
+    Vec<kBig, Q16> b;
+    for (std::size_t i = 0; i < kBig; ++i) {
+      b[i] = Q16::from_double(testing::uniform(rng, -1.0, 1.0));
+    }
+    Vec<kBig, Q16> x_vec;
+    ASSERT_EQ(ldlt_solve(fresh, b, x_vec), SolveStatus::kOk);
+    std::array<Q16, kBig> in_place_run = b.e;
+    std::array<Q16, kBig> in_place_dim = b.e;
+    ASSERT_EQ(ldlt_solve(fresh, in_place_run, in_place_run), SolveStatus::kOk);
+    ASSERT_EQ(ldlt_solve(fresh, in_place_dim, Dim<kSmall>{}, in_place_dim), SolveStatus::kOk);
+    EXPECT_EQ(in_place_run, x_vec.e) << "trial " << t;
+    EXPECT_EQ(in_place_dim, x_vec.e) << "trial " << t;
+    EXPECT_NE(x_vec, (Vec<kBig, Q16>{})) << "trial " << t;
   }
   EXPECT_EQ(sticky(), Status::kNone);
 }

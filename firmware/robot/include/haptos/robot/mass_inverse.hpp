@@ -31,23 +31,15 @@ template <fx::QFormat QOut, int kF>
 fx::SolveStatus mass_solve(const RobotModel& model, const RobotData& data,
                            const JointArray<fx::Q<kF>>& v, JointArray<QOut>& x) {
   static_cast<void>(model);  // the factor knows its block: data.M_ldlt.n == n_joints
-  fx::Vec<kMaxJoints, fx::Q<kF>> rhs;
-  rhs.e = v;
-  fx::Vec<kMaxJoints, QOut> solution;
-  fx::SolveStatus status = fx::SolveStatus::kOk;
+  // v and x are solved in place, without a copy into an fx::Vec and back (ldlt.hpp).
   switch (data.M_ldlt.n) {  // the same solution, in loops unrolled for the shipped robots' sizes
     case kArmJoints:
-      status = fx::ldlt_solve(data.M_ldlt, rhs, fx::Dim<kArmJoints>{}, solution);
-      break;
+      return fx::ldlt_solve(data.M_ldlt, v, fx::Dim<kArmJoints>{}, x);
     case kPositionerJoints:
-      status = fx::ldlt_solve(data.M_ldlt, rhs, fx::Dim<kPositionerJoints>{}, solution);
-      break;
+      return fx::ldlt_solve(data.M_ldlt, v, fx::Dim<kPositionerJoints>{}, x);
     default:
-      status = fx::ldlt_solve(data.M_ldlt, rhs, solution);
-      break;
+      return fx::ldlt_solve(data.M_ldlt, v, x);
   }
-  x = solution.e;
-  return status;
 }
 
 // The joint accelerations a torque produces: q̈ = M⁻¹ tau.
