@@ -5,7 +5,10 @@
 //                                      closest point (what the operator feels while sliding), max
 //   tool_tangential_force_max_N        the tool's own force along the surface (telemetry words 10,
 //                                      11: t1 · f, t2 · f), max: what the constraint adds to the
-//                                      arm's friction and inertia while the hand slides
+//                                      arm's friction and inertia while the hand slides (the
+//                                      tangential force loop's own push, words 19 and 20, is
+//                                      not in it: it helps the hand, torus.hpp)
+//   tangential_force_rms_N             the hand's tangential force above, RMS over the window
 //   speed_max_mm_s                     handle speed, max (hands off: no oscillation)
 //   twin_theta_max_mrad                |θ telemetry words - twin θ of the plant's handle|, max
 //                                      (firmware vs twin over the run: encoder quantisation and
@@ -64,6 +67,7 @@ void check_torus(const scenario::Scenario& s, const RunTrace& trace, std::vector
   double sum_sq = 0.0;
   double d_max = 0.0;
   double ft_max = 0.0;
+  double ft_sum_sq = 0.0;
   double speed_max = 0.0;
   std::size_t n = 0;
   Eigen::Vector2d theta_prev = Eigen::Vector2d::Zero();
@@ -84,7 +88,9 @@ void check_torus(const scenario::Scenario& s, const RunTrace& trace, std::vector
     d_max = std::max(d_max, d);
     const twins::torus::TorusPointD pt = twins::torus::torus_point(g, c.theta_rad);
     const Eigen::Vector3d f = eig(st.f_hand_N);
-    ft_max = std::max(ft_max, (f - f.dot(pt.n) * pt.n).norm());
+    const double f_t = (f - f.dot(pt.n) * pt.n).norm();
+    ft_max = std::max(ft_max, f_t);
+    ft_sum_sq += f_t * f_t;
     speed_max = std::max(speed_max, eig(st.v_handle_m_per_s).norm());
     ++n;
   }
@@ -120,6 +126,12 @@ void check_torus(const scenario::Scenario& s, const RunTrace& trace, std::vector
     r.detail = "largest hand force in the tangent plane" + window;
     out.push_back(r);
   }
+  if (const auto lim = scenario::tool_expect(s, "tangential_force_rms_N")) {
+    const double ft_rms = n > 0 ? std::sqrt(ft_sum_sq / static_cast<double>(n)) : 0.0;
+    CheckResult r = bound("torus_tangential_force_rms", ft_rms, *lim, "N");
+    r.detail = "RMS hand force in the tangent plane" + window;
+    out.push_back(r);
+  }
   if (const auto lim = scenario::tool_expect(s, "tool_tangential_force_max_N")) {
     CheckResult r = bound("torus_tool_tangential_force_max", tool_ft_max, *lim, "N");
     r.detail = "largest tangential force of the tool itself (telemetry)" + window;
@@ -142,7 +154,7 @@ void check_torus(const scenario::Scenario& s, const RunTrace& trace, std::vector
 ToolChecker torus_checker() {
   return ToolChecker{"torus",
                      {"distance_rms_mm", "distance_max_mm", "tangential_force_max_N",
-                      "tool_tangential_force_max_N", "speed_max_mm_s", "twin_theta_max_mrad"},
+                      "tangential_force_rms_N", "tool_tangential_force_max_N", "speed_max_mm_s", "twin_theta_max_mrad"},
                      &check_torus};
 }
 

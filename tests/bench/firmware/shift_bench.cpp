@@ -1,8 +1,9 @@
 // The shift tool's compute per servo cycle on the PUMA 560 (issue 5: target <= 3 µs on the host):
 // the torus controller (closest point, null-space filter, wrist PD, compensation) plus the pattern
-// (its own closest-point query and θ rate, three Lamé projections for the walls, detent, assist
-// from the F/T force, knob filter, gear and region tests), from the state servo_step leaves (FK,
-// Jacobians and g(q) already computed: not counted, as in the servo loop). Also the pattern's
+// (the controller's closest point and θ rate, shared through torus_observe, three Lamé
+// projections for the walls, detent, assist from the F/T force, knob filter, gear and region
+// tests; the configuration is converted once, not per cycle), from the state servo_step leaves
+// (FK, Jacobians and g(q) already computed: not counted, as in the servo loop). Also the pattern's
 // kernels alone: one Lamé projection at the default n = 12 and at n = 40, and the walls of the
 // three curves. Fixed point, the firmware's own code.
 #include <benchmark/benchmark.h>

@@ -1,8 +1,9 @@
 // The torus tool's compute per servo cycle on the PUMA 560 (issue 5: target <= 3 µs on the host):
 // closest point + angle Jacobian + E, R_v, J_E + the null-space filter + the filtered force through
-// Jᵀ + the wrist's orientation PD (quaternions, damped 3x3 solve) + gravity and friction
-// compensation, from the state servo_step leaves (FK, Jacobians and g(q) already computed: not
-// counted, as in the servo loop). Also the kernels alone. Fixed point, the firmware's own code.
+// Jᵀ + the tangential force loop (F/T healthy, a hand force on) + the wrist's orientation PD
+// (quaternions, damped 3x3 solve) + gravity and friction compensation, from the state servo_step
+// leaves (FK, Jacobians and g(q) already computed: not counted, as in the servo loop). Also the
+// kernels alone. Fixed point, the firmware's own code.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -23,6 +24,7 @@ constexpr std::uint32_t kRate_Hz = 1000;
 // Near the scenarios' start pose (torus-hands-off.toml), moving at a hand's pace.
 constexpr double kQ0_rad[6] = {0.55, 0.02, -0.12, -0.48, -1.13, 0.03};
 constexpr double kQd_rad_per_s[6] = {0.1, -0.2, 0.15, 0.3, -0.1, 0.2};
+constexpr double kHandForce_N[3] = {3.0, -2.0, 1.0};  // sensor axes: the force loop is on
 
 struct Bench {
   rt::EstimatorData est{};
@@ -46,6 +48,10 @@ struct Bench {
     in.robot_data = &rd;
     in.rate_Hz = kRate_Hz;
     in.torque_on = true;
+    in.ft_status = haptos::wire::FtStatus::kOk;
+    for (std::size_t a = 0; a < 3; ++a) {
+      est.force_N[a] = haptos::safety::QForceN::from_double(kHandForce_N[a]);
+    }
     rt::reset_tool_state(tt::kTorusTool, state);
     rt::JointArray<rt::QTorque> tau{};
     tt::torus_tool_step(in, state, tau);  // selection: the handle offset is captured

@@ -23,27 +23,8 @@ constexpr std::size_t kIndexAssistMax = 12;
 constexpr std::size_t kIndexAssistOn = 13;
 constexpr std::size_t kIndexKnobMass = 14;
 constexpr std::int32_t kGramsPerKg = 1000;
-constexpr std::size_t kAxes = 3;
 constexpr QForce kWallForceMax = QForce::from_double(kWallForceMax_N);
 constexpr QForce kKnobForceMax = QForce::from_double(kKnobForceMax_N);
-
-// The handle's linear velocity J_lin q̇, m/s: ±128 m/s, 6.0e-8 m/s (the torus's format for it).
-using QSpeed = fx::Q<24>;
-
-[[nodiscard]] torus::Vec3<QSpeed> handle_velocity(const runtime::ToolInput& in) noexcept {
-  torus::Vec3<QSpeed> v;
-  for (std::size_t a = 0; a < kAxes; ++a) {
-    fx::Accum<robot::QJac::kFracBits + runtime::QJointVel::kFracBits> acc;
-    for (std::size_t j = 0; j < robot::kMaxJoints; ++j) {
-      if (j >= in.robot->n_joints) {
-        break;
-      }
-      acc.add_product(in.robot_data->J_base_tool(a, j), in.state->qd_rad_per_s[j]);
-    }
-    v[a] = fx::round<QSpeed>(acc);
-  }
-  return v;
-}
 
 // The hand's force on the handle along t1 and along dE/dθ2 / L2 = -t2 (the F/T force in base
 // axes, the gravity tool's convention); zero without a healthy sensor.
@@ -71,6 +52,10 @@ bool shift_config(const std::array<std::int32_t, runtime::kMaxToolParams>& param
   c.torus.compensation = compensation_params(params);
   c.torus.stiffness_N_per_m = torus::QGain::from_int(params[kIndexTorusStiffness]);
   c.torus.damping_N_s_per_m = torus::QGain::from_int(params[kIndexTorusDamping]);
+  // The torus's tangential force loop is off here: it would divide every force the pattern
+  // renders along the surface (walls, detents) by 1 + G; the pattern's own friction assist
+  // (feel.hpp, seed 000 §1.2) helps along the allowed path only.
+  c.torus.force_gain = torus::QGain::zero();
   const auto preset = params[kIndexPreset] == static_cast<std::int32_t>(PatternPreset::kNarrow)
                           ? PatternPreset::kNarrow
                           : PatternPreset::kWide;
@@ -115,11 +100,10 @@ void shift_control(const ShiftConfig& cfg, const runtime::ToolInput& in, ShiftMe
     return;
   }
   const torus::TorusGeometry& geom = cfg.torus.geometry;
-  // θ and θ̇ of this cycle, as torus_control will find them (same query, same fallback).
-  const robot::Vec3<robot::QPos>& p_handle = in.robot_data->T_base_tool.p_m;
-  const torus::TorusClosest closest = torus::torus_closest(geom, p_handle, memory.torus.theta_prev);
-  const fx::Vec<2, torus::QThetaRate> theta_rate = fx::matvec<torus::QThetaRate>(
-      torus::torus_angle_jacobian(geom, p_handle, closest), handle_velocity(in));
+  // θ and θ̇ of this cycle: the controller's own query, made once and handed to it below.
+  const torus::TorusObservation obs = torus::torus_observe(cfg.torus, in, memory.torus);
+  const torus::TorusClosest& closest = obs.closest;
+  const fx::Vec<2, torus::QThetaRate>& theta_rate = obs.theta_rate_rad_per_s;
   out.p_m = Vec2Len{{fx::mul<QLen>(cfg.rho1_m, closest.theta.theta1_rad),
                      fx::mul<QLen>(geom.L2_m, closest.theta.theta2_rad)}};
   const Vec2Vel v{{fx::mul<QVel>(cfg.rho1_m, theta_rate[0]), fx::mul<QVel>(geom.L2_m, theta_rate[1])}};
@@ -127,7 +111,7 @@ void shift_control(const ShiftConfig& cfg, const runtime::ToolInput& in, ShiftMe
   out.walls = pattern_walls(cfg.curves, cfg.wall, out.p_m, v);
   out.detent = detent_force(cfg.geometry, cfg.detent, out.p_m);
   out.assist_N = assist_force(cfg.assist, out.walls,
-                              hand_force_xy(in, torus::torus_point(geom, closest.theta)));
+                              hand_force_xy(in, obs.at_closest));
   out.knob_N = knob_force(cfg.knob, memory.knob, v, in.rate_Hz);
   out.gear = pattern_gear(cfg.geometry, cfg.detent, out.p_m);
   out.inside = pattern_inside(cfg.curves, out.p_m);
@@ -136,19 +120,23 @@ void shift_control(const ShiftConfig& cfg, const runtime::ToolInput& in, ShiftMe
   torus::TorusBias bias;
   bias.Q_theta_Nm_per_rad = fx::Vec<2, QForce>{{fx::mul<QForce>(f.e[0], cfg.rho1_m),
                                                 fx::mul<QForce>(f.e[1], geom.L2_m)}};
-  torus::torus_control(cfg.torus, in, memory.torus, bias, out.torus, tau_Nm);
+  torus::torus_control(cfg.torus, in, memory.torus, obs, bias, out.torus, tau_Nm);
 }
 
 void shift_tool_step(const runtime::ToolInput& in, runtime::ToolState& state,
                      runtime::JointArray<runtime::QTorque>& tau_Nm) noexcept {
   state.words = {};
-  ShiftConfig cfg;
-  if (!shift_config(state.params, cfg)) {
-    return;  // params_ok admits only valid sets; the defaults are one
-  }
   ShiftMemory& memory = runtime::tool_memory<ShiftMemory>(state);
+  if (memory.config_valid == 0U || memory.config_params != state.params) {
+    memory.config_valid = 0U;
+    if (!shift_config(state.params, memory.config)) {
+      return;  // params_ok admits only valid sets; the defaults are one
+    }
+    memory.config_params = state.params;
+    memory.config_valid = 1U;
+  }
   ShiftOut out;
-  shift_control(cfg, in, memory, out, tau_Nm);
+  shift_control(memory.config, in, memory, out, tau_Nm);
   auto& w = state.words;
   w[kShiftStateTheta1_urad] = safety::to_micro(out.torus.closest.theta.theta1_rad);
   w[kShiftStateTheta2_urad] = safety::to_micro(out.torus.closest.theta.theta2_rad);

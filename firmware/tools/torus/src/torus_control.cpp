@@ -10,8 +10,11 @@
 //             the part of the spring-damper wrench that does no work on the virtual
 //             manipulator's own motion — the handle slides along the surface freely, leaving it
 //             is resisted; the wrench goes back to base axes through R_v (eq. 4.20)
-//   τ         J_baseᵀ F + the bias's tangential force + the wrist PD + gravity and friction
-//             compensation (eq. 4.21; gravity_tool.hpp's compensation, not a copy of it)
+//   τ         J_baseᵀ F + the bias's tangential force + the force loop's + the wrist PD +
+//             gravity and friction compensation (eq. 4.21; gravity_tool.hpp's compensation, not a
+//             copy of it)
+//   force loop  G (|f_t| - f_db) f_t / |f_t| along t1, t2, f_t the hand's measured tangential
+//             force (torus.hpp: the felt inertia and friction along the surface over 1 + G)
 //
 // Orientation (eq. 5.64): "the orientation of the robotic manipulator is not actuated at all" by
 // the law above, so a joint-space PD holds the handle to the virtual frame: R_d = R_v R_vh, where
@@ -55,6 +58,9 @@ constexpr QForceWide kForceMax = QForceWide::from_double(1000.0);
 // singularity, plain inverse where the wrist's smallest singular value is well above 0.05.
 constexpr QJac kWristDamping = QJac::from_double(0.05);
 constexpr int kRotVecFromQuat = 1;  // φ = 2 vec(q_err): one doubling
+constexpr QForce kForceDeadband = QForce::from_double(kForceDeadband_N);
+// The force loop's ratio |a| / |f_t| <= G <= 40 (its own cap makes it smaller): ±128, 6.0e-8.
+using QUnitScale = fx::Q<24>;
 
 QPos clamp_abs(QPos x, QPos limit) { return fx::clamp(x, -limit, limit); }
 QSpeed clamp_abs(QSpeed x, QSpeed limit) { return fx::clamp(x, -limit, limit); }
@@ -74,6 +80,16 @@ Vec3<QSpeed> twist_part(const robot::RobotData& rd, const runtime::EstimatorData
     v[a] = fx::round<QSpeed>(acc);
   }
   return v;
+}
+
+// The hand's force on the handle, base axes (the F/T force rotated from the sensor frame, the
+// gravity tool's convention); zero without a healthy sensor, so the force loop is off then.
+Vec3<QForce> hand_force_N(const ToolInput& in) {
+  if (in.ft_status != wire::FtStatus::kOk || !in.robot->has_ft_sensor) {
+    return Vec3<QForce>{};
+  }
+  return fx::convert<QForce>(
+      fx::matvec<safety::QForceN>(in.robot_data->T_base_sensor.R, in.state->force_N));
 }
 
 void wrist_pd(const TorusParams& params, const ToolInput& in, const TorusControlMemory& memory,
@@ -113,8 +129,45 @@ void wrist_pd(const TorusParams& params, const ToolInput& in, const TorusControl
 
 }  // namespace
 
+fx::Vec<2, QForce> torus_force_assist(const TorusParams& params, const TorusPoint& pt,
+                                      const Vec3<QForce>& f_hand_N) noexcept {
+  const fx::Vec<2, QForce> f_t{{fx::dot<QForce>(pt.t1, f_hand_N), fx::dot<QForce>(pt.t2, f_hand_N)}};
+  const QForce f_abs = fx::norm(f_t);
+  if (f_abs <= kForceDeadband || params.force_gain.raw <= 0) {
+    return fx::Vec<2, QForce>{};
+  }
+  // |a| = G (|f_t| - f_db), capped; a = |a| f_t / |f_t|.
+  const QForce a_abs =
+      fx::min(fx::mul<QForce>(params.force_gain, f_abs - kForceDeadband), params.force_max_N);
+  const QUnitScale s = fx::div<QUnitScale>(a_abs, f_abs);
+  return fx::Vec<2, QForce>{{fx::mul<QForce>(s, f_t[0]), fx::mul<QForce>(s, f_t[1])}};
+}
+
+TorusObservation torus_observe(const TorusParams& params, const ToolInput& in,
+                               const TorusControlMemory& memory) noexcept {
+  TorusObservation obs;
+  if (in.robot == nullptr || in.robot_data == nullptr) {
+    return obs;
+  }
+  const robot::RobotData& rd = *in.robot_data;
+  const TorusGeometry& geom = params.geometry;
+  const Vec3<QPos>& p_m = rd.T_base_tool.p_m;
+  obs.closest = torus_closest(geom, p_m, memory.theta_prev);
+  const Vec3<QSpeed> v_R = twist_part(rd, *in.state, in.robot->n_joints, 0);
+  obs.theta_rate_rad_per_s =
+      fx::matvec<QThetaRate>(torus_angle_jacobian(geom, p_m, obs.closest), v_R);
+  obs.at_closest = torus_point(geom, obs.closest.theta);
+  return obs;
+}
+
 void torus_control(const TorusParams& params, const ToolInput& in, TorusControlMemory& memory,
                    const TorusBias& bias, TorusControlOut& out, JointArray<QTorque>& tau_Nm) noexcept {
+  torus_control(params, in, memory, torus_observe(params, in, memory), bias, out, tau_Nm);
+}
+
+void torus_control(const TorusParams& params, const ToolInput& in, TorusControlMemory& memory,
+                   const TorusObservation& obs, const TorusBias& bias, TorusControlOut& out,
+                   JointArray<QTorque>& tau_Nm) noexcept {
   out = TorusControlOut{};
   if (in.robot == nullptr || in.robot_data == nullptr) {
     return;
@@ -123,25 +176,25 @@ void torus_control(const TorusParams& params, const ToolInput& in, TorusControlM
   const std::size_t n_joints = in.robot->n_joints;
   const TorusGeometry& geom = params.geometry;
   out.p_handle_m = rd.T_base_tool.p_m;
-  out.closest = torus_closest(geom, out.p_handle_m, memory.theta_prev);
+  out.closest = obs.closest;
   if (memory.initialized == 0U) {
-    memory.R_v_handle = fx::compose(fx::inverse(torus_point(geom, out.closest.theta).R_v),
-                                    rd.T_base_tool.R);
+    memory.R_v_handle = fx::compose(fx::inverse(obs.at_closest.R_v), rd.T_base_tool.R);
     memory.initialized = 1U;
   }
   memory.theta_prev = out.closest.theta;
 
   const Vec3<QSpeed> v_R = twist_part(rd, *in.state, n_joints, 0);
-  const fx::Mat<2, 3, QThetaJac> J_theta = torus_angle_jacobian(geom, out.p_handle_m, out.closest);
-  out.theta_rate_rad_per_s = fx::matvec<QThetaRate>(J_theta, v_R);
+  out.theta_rate_rad_per_s = obs.theta_rate_rad_per_s;
 
   TorusAngles theta_d = out.closest.theta;
   fx::Vec<2, QThetaRate> theta_rate_d = out.theta_rate_rad_per_s;
   if (bias.replace_desired) {
     theta_d = bias.theta_desired;
     theta_rate_d = bias.theta_rate_desired;
+    out.desired = torus_point(geom, theta_d);
+  } else {
+    out.desired = obs.at_closest;
   }
-  out.desired = torus_point(geom, theta_d);
   const TorusPoint& pt = out.desired;
   out.error_m = pt.E_m - out.p_handle_m;
   const Vec3<QSpeed> v_d = fx::matvec<QSpeed>(pt.J_E, theta_rate_d);
@@ -171,6 +224,14 @@ void torus_control(const TorusParams& params, const ToolInput& in, TorusControlM
     const QForce f2 = fx::div<QForce>(bias.Q_theta_Nm_per_rad[1], geom.L2_m);
     f_base += fx::scale<QForce>(pt.t1, f1) - fx::scale<QForce>(pt.t2, f2);
   }
+  // What the constraint and the bias render, for telemetry; the force loop's part separately.
+  out.force_base_N = f_base;
+  out.force_normal_N = fx::dot<QForce>(pt.n, f_base);
+  out.force_t_N[0] = fx::dot<QForce>(pt.t1, f_base);
+  out.force_t_N[1] = fx::dot<QForce>(pt.t2, f_base);
+  out.force_tangential_N = fx::norm(out.force_t_N);
+  out.assist_t_N = torus_force_assist(params, pt, hand_force_N(in));
+  f_base += fx::scale<QForce>(pt.t1, out.assist_t_N[0]) + fx::scale<QForce>(pt.t2, out.assist_t_N[1]);
 
   // τ = J_baseᵀ [f; m] (rows linear then angular).
   for (std::size_t j = 0; j < robot::kMaxJoints; ++j) {
@@ -184,11 +245,6 @@ void torus_control(const TorusParams& params, const ToolInput& in, TorusControlM
     }
     tau_Nm[j] += fx::round<QTorque>(acc);
   }
-  out.force_base_N = f_base;
-  out.force_normal_N = fx::dot<QForce>(pt.n, f_base);
-  out.force_t_N[0] = fx::dot<QForce>(pt.t1, f_base);
-  out.force_t_N[1] = fx::dot<QForce>(pt.t2, f_base);
-  out.force_tangential_N = fx::norm(out.force_t_N);
 
   wrist_pd(params, in, memory, pt, theta_rate_d, out, tau_Nm);
   add_gravity_compensation(in, params.compensation, tau_Nm);

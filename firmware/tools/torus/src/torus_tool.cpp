@@ -18,6 +18,8 @@ constexpr std::size_t kL2 = 3;
 constexpr std::size_t kCentre = 4;  // x, y, z at 4, 5, 6
 constexpr std::size_t kOrientKp = 7;
 constexpr std::size_t kOrientKd = 8;
+constexpr std::size_t kForceGain = 9;
+constexpr std::size_t kForceMax = 10;
 constexpr std::size_t kFirstInToolTable = kCompensationParams;
 
 QPos mm_to_m(std::int32_t mm) { return safety::from_wire<QPos>(mm, kMilliPerUnit); }
@@ -41,6 +43,7 @@ const runtime::ToolParam kTorusToolParamTable[kTorusToolParams] = {
     kGravityToolParams[0], kGravityToolParams[1], kGravityToolParams[2], kTorusOwnParams[0],
     kTorusOwnParams[1],    kTorusOwnParams[2],    kTorusOwnParams[3],    kTorusOwnParams[4],
     kTorusOwnParams[5],    kTorusOwnParams[6],    kTorusOwnParams[7],    kTorusOwnParams[8],
+    kTorusOwnParams[9],    kTorusOwnParams[10],
 };
 
 TorusParams torus_params(const WireParams& values, std::size_t first) noexcept {
@@ -55,6 +58,8 @@ TorusParams torus_params(const WireParams& values, std::size_t first) noexcept {
   }
   p.orient_kp_Nm_per_rad = milli_to_unit(values[first + kOrientKp]);
   p.orient_kd_Nm_s_per_rad = milli_to_unit(values[first + kOrientKd]);
+  p.force_gain = milli_to_unit(values[first + kForceGain]);
+  p.force_max_N = safety::from_wire<QForce>(values[first + kForceMax], kMilliPerUnit);
   return p;
 }
 
@@ -89,6 +94,8 @@ void write_torus_words(const TorusControlOut& out,
   words[kTorusStateFlags] = static_cast<std::int32_t>(out.closest.flags);
   words[kTorusStateTheta1Rate_urad_per_s] = safety::to_micro(out.theta_rate_rad_per_s[0]);
   words[kTorusStateTheta2Rate_urad_per_s] = safety::to_micro(out.theta_rate_rad_per_s[1]);
+  words[kTorusStateAssistT1_mN] = safety::to_milli(out.assist_t_N[0]);
+  words[kTorusStateAssistT2_mN] = safety::to_milli(out.assist_t_N[1]);
 }
 
 void torus_tool_step(const ToolInput& in, runtime::ToolState& state,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "haptos/app/servo_config.hpp"
@@ -68,6 +69,24 @@ bool set_param(const runtime::ServoModel& model, runtime::ServoData& data, std::
     }
   }
   return false;
+}
+
+// Writes the run's pattern parameters into the active tool's set without the firmware's checks
+// (spec.past_guard); ranges still hold, the wall's format takes the table's maximum.
+void force_params(runtime::ServoData& data, const CornerRunSpec& spec) {
+  const std::pair<std::uint16_t, std::int32_t> values[] = {
+      {tools::shift::kParamLameExponent, spec.lame_n},
+      {tools::shift::kParamWallDamping_N_s_per_m, spec.wall_damping_N_s_per_m},
+      {tools::shift::kParamWallStiffness_N_per_m, spec.wall_stiffness_N_per_m},
+      {tools::shift::kParamPreset, spec.preset}};
+  for (const auto& [id, value] : values) {
+    for (std::size_t i = 0; i < tools::shift::kShiftParamCount; ++i) {
+      const runtime::ToolParam& p = tools::shift::kShiftToolParams[i];
+      if (p.id == id) {
+        data.tool.params[i] = std::clamp(value, p.min_value, p.max_value);
+      }
+    }
+  }
 }
 
 // The hand's way to the corner, pattern coordinates: along the region's middle lines to a point
@@ -146,7 +165,7 @@ double detrended_amplitude(const std::vector<double>& t_s, const std::vector<Vec
 }
 
 bool CornerRunResult::stable() const {
-  return params_accepted && !faulted && hold_amplitude_m <= kOscillationLimit_m &&
+  return (params_accepted || forced) && !faulted && hold_amplitude_m <= kOscillationLimit_m &&
          release_amplitude_m <= kOscillationLimit_m && energy_gain_J <= kEnergyGainLimit_J;
 }
 
@@ -226,6 +245,10 @@ CornerRunResult run_corner(const CornerRunSpec& spec, const std::filesystem::pat
           set_param(model, *data, tools::shift::kParamWallStiffness_N_per_m,
                     spec.wall_stiffness_N_per_m) &&
           set_param(model, *data, tools::shift::kParamPreset, spec.preset);
+      if (!r.params_accepted && spec.past_guard) {
+        force_params(*data, spec);
+        r.forced = true;
+      }
       send(model, *data, wire::ControlCommand::kArm);
     }
     r.faulted = r.faulted || data->supervisor.state == safety::SafetyState::kFault;

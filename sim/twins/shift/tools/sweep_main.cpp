@@ -3,13 +3,16 @@
 // may be identified experimentally"). Each cell is one corner_rig run (the firmware's servo_step
 // with the shift tool against the double PUMA plant and a 300 N/m hand pushing 15 mm into the
 // corner): "ok" when stable (hold and release oscillation <= 0.5 mm after 0.2 s, no energy gain,
-// no fault), else "X" (or "-" when the firmware refuses the parameters, e.g. the passivity bound).
-// Then, per rate, the largest stable n at each stiffness (0: none) and the largest stiffness
-// stable at n = 12.
+// no fault), else "X". A cell the firmware refuses (the passivity bound D > K T / 2) is run past
+// the guard (corner_rig.hpp) and marked "*": the table shows where the loop really goes unstable
+// and how much margin the guard keeps; with --guard such cells are "-" and not run.
+// Then, per rate, the largest stable n at each stiffness (0: none; the largest n such that every
+// n up to it is stable), the largest stiffness stable at n = 12, and the largest stiffness stable
+// at every n.
 //
-//   haptos-shift-sweep [--rates 1000,4000] [--stiffness 2000,4000,8000,16000]
+//   haptos-shift-sweep [--rates 1000,4000] [--stiffness 4000,8000,16000,32000,64000,100000]
 //                      [--n-min 2] [--n-max 40] [--corner block|outer|both] [--damping 20]
-//                      [--preset wide|narrow] [--models-dir DIR]
+//                      [--preset wide|narrow] [--guard] [--models-dir DIR]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -18,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "haptos/tools/shift/shift_tool.hpp"
 #include "haptos/twins/shift/corner_rig.hpp"
 
 namespace {
@@ -28,6 +32,7 @@ using haptos::twins::shift::CornerRunSpec;
 
 constexpr double kMmPerM = 1e3;
 constexpr int kDefaultN = 12;
+constexpr double kAmplitudePrintMax_mm = 99.999;  // a diverged run prints as 99.999
 
 // A cell is stable when every corner asked for is.
 struct Cell {
@@ -41,7 +46,8 @@ struct Cell {
 int main(int argc, char** argv) {
   CLI::App app{"Corner stability of the shift pattern over Lame exponent n and wall stiffness"};
   std::vector<std::uint32_t> rates{1000, 4000};
-  std::vector<std::int32_t> stiffness{2000, 4000, 8000, 16000};
+  std::vector<std::int32_t> stiffness{4000, 8000, 16000, 32000, 64000, 100000};
+  bool guard = false;
   std::int32_t n_min = 2;
   std::int32_t n_max = 40;
   std::int32_t damping = 20;
@@ -51,7 +57,8 @@ int main(int argc, char** argv) {
   app.add_option("--rates", rates, "servo rates, Hz")->delimiter(',')->check(CLI::Range(1000, 4000));
   app.add_option("--stiffness", stiffness, "wall stiffness values, N/m")
       ->delimiter(',')
-      ->check(CLI::Range(0, 20000));
+      ->check(CLI::Range(0, haptos::tools::shift::kWallStiffnessMax_N_per_m));
+  app.add_flag("--guard", guard, "skip the walls the firmware refuses instead of forcing them");
   app.add_option("--n-min", n_min, "smallest n (even)")->check(CLI::Range(2, 40));
   app.add_option("--n-max", n_max, "largest n (even)")->check(CLI::Range(2, 40));
   app.add_option("--damping", damping, "wall damping, N*s/m")->check(CLI::Range(0, 500));
@@ -82,11 +89,14 @@ int main(int argc, char** argv) {
                   preset.c_str(), damping, corner.c_str());
       std::printf("  n \\ K [N/m]");
       for (const std::int32_t k : stiffness) {
-        std::printf(" %9d", k);
+        std::printf(" %10d", k);
       }
-      std::printf("   (cell: ok/X and the worst oscillation amplitude, mm)\n");
+      std::printf("   (cell: ok/X, the worst oscillation amplitude in mm; * = past the guard)\n");
       std::vector<std::int32_t> largest_n(stiffness.size(), 0);
+      std::vector<bool> unbroken(stiffness.size(), true);
       std::int32_t largest_k_at_default = 0;
+      std::int32_t largest_k_every_n = 0;
+      std::vector<bool> stable_every_n(stiffness.size(), true);
       for (std::int32_t n = n_min; n <= n_max; n += 2) {
         std::printf("  %3d        ", n);
         for (std::size_t i = 0; i < stiffness.size(); ++i) {
@@ -99,18 +109,26 @@ int main(int argc, char** argv) {
             spec.wall_damping_N_s_per_m = damping;
             spec.preset = preset == "narrow" ? 1 : 0;
             spec.corner = c;
+            spec.past_guard = !guard;
             const CornerRunResult r = haptos::twins::shift::run_corner(spec, models_dir);
             cell.refused = cell.refused || !r.params_accepted;
+            if (!r.params_accepted && !r.forced) {
+              break;
+            }
             cell.stable = cell.stable && r.stable();
             cell.worst_amplitude_m =
                 std::max({cell.worst_amplitude_m, r.hold_amplitude_m, r.release_amplitude_m});
           }
-          if (cell.refused) {
-            std::printf(" %9s", "-");
+          if (cell.refused && guard) {
+            std::printf(" %10s", "-");
+            stable_every_n[i] = false;
             continue;
           }
-          std::printf("  %2s %5.3f", cell.stable ? "ok" : "X", cell.worst_amplitude_m * kMmPerM);
-          if (cell.stable) {
+          std::printf(" %1s%2s %6.3f", cell.refused ? "*" : "", cell.stable ? "ok" : "X",
+                      std::min(cell.worst_amplitude_m * kMmPerM, kAmplitudePrintMax_mm));
+          unbroken[i] = unbroken[i] && cell.stable;
+          stable_every_n[i] = stable_every_n[i] && cell.stable;
+          if (unbroken[i]) {
             largest_n[i] = n;
           }
           if (cell.stable && n == kDefaultN) {
@@ -124,7 +142,13 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < stiffness.size(); ++i) {
         std::printf(" K=%d: %d;", stiffness[i], largest_n[i]);
       }
+      for (std::size_t i = 0; i < stiffness.size(); ++i) {
+        if (stable_every_n[i]) {
+          largest_k_every_n = std::max(largest_k_every_n, stiffness[i]);
+        }
+      }
       std::printf("\n  largest stable stiffness at n = %d: %d N/m\n", kDefaultN, largest_k_at_default);
+      std::printf("  largest stiffness stable at every n: %d N/m\n", largest_k_every_n);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "haptos-shift-sweep: %s\n", e.what());

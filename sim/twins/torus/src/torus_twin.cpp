@@ -106,6 +106,17 @@ Eigen::Matrix<double, 6, 6> null_space_filter(const Eigen::Matrix<double, 6, 2>&
   return Eigen::Matrix<double, 6, 6>::Identity() - J * G.inverse() * J.transpose();
 }
 
+Eigen::Vector2d torus_force_assist(const TorusParamsD& p, const TorusPointD& pt,
+                                   const Eigen::Vector3d& f_hand_N) {
+  const Eigen::Vector2d f_t(pt.t1.dot(f_hand_N), pt.t2.dot(f_hand_N));
+  const double f_abs = f_t.norm();
+  if (f_abs <= kForceDeadband_N || p.force_gain <= 0.0) {
+    return Eigen::Vector2d::Zero();
+  }
+  const double a_abs = std::min(p.force_gain * (f_abs - kForceDeadband_N), p.force_max_N);
+  return (a_abs / f_abs) * f_t;
+}
+
 model::JointVector torus_torque(const TorusParamsD& p, const model::RobotModelD& m,
                                 const model::JointVector& q, const model::JointVector& qd,
                                 TorusMemoryD& memory, TorusOutD& out) {

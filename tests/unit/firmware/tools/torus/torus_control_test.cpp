@@ -184,6 +184,62 @@ TEST(TorusControl, BiasReachesTheVirtualJoints) {
               0.01, 1e-4);
 }
 
+// The tangential force loop: with a healthy F/T sensor reading the hand force f (sensor axes in
+// the estimate) the tool adds G (|f_t| - f_db) f_t / |f_t| along t1, t2 (torus.hpp) and exactly
+// J_linᵀ of that force to the joints (compensation off here so only the tool's torque differs);
+// the constraint's own force words are unchanged; without the sensor, or at gain 0, nothing.
+TEST(TorusControl, ForceLoopAddsTheAmplifiedTangentialHandForce) {
+  constexpr double kF_t1_N = 1.2;  // |f_t| = 1.5 N: G (|f_t| - f_db) = 25 N, below the cap
+  constexpr double kF_t2_N = -0.9;
+  constexpr double kF_n_N = 5.0;
+  Case c(0.0);
+  c.params.compensation = Compensation{0, 0, 0};
+  const auto& R = c.rd.T_base_sensor.R;
+  double f_base[3];
+  for (std::size_t a = 0; a < 3; ++a) {
+    f_base[a] = kF_t1_N * c.t1[a] + kF_t2_N * c.t2[a] + kF_n_N * c.n[a];
+  }
+  for (std::size_t a = 0; a < 3; ++a) {
+    double f_s = 0.0;
+    for (std::size_t b = 0; b < 3; ++b) {
+      f_s += R(b, a).to_double() * f_base[b];  // Rᵀ f: base to sensor axes
+    }
+    c.est.force_N[a] = safety::QForceN::from_double(f_s);
+  }
+  const auto torques = [&c](wire::FtStatus status, TorusControlOut& out) {
+    c.in.ft_status = status;
+    c.memory = TorusControlMemory{};
+    runtime::JointArray<QTorque> tau{};
+    torus_control(c.params, c.in, c.memory, TorusBias{}, out, tau);
+    return tau;
+  };
+  TorusControlOut off;
+  TorusControlOut on;
+  const runtime::JointArray<QTorque> tau_off = torques(wire::FtStatus::kAbsent, off);
+  const runtime::JointArray<QTorque> tau_on = torques(wire::FtStatus::kOk, on);
+  EXPECT_EQ(off.assist_t_N[0].raw, 0);
+  EXPECT_EQ(off.assist_t_N[1].raw, 0);
+  const double G = c.params.force_gain.to_double();
+  const double f_t = std::hypot(kF_t1_N, kF_t2_N);
+  const double scale = G * (f_t - kForceDeadband_N) / f_t;
+  EXPECT_NEAR(on.assist_t_N[0].to_double(), scale * kF_t1_N, kForceTol_N);
+  EXPECT_NEAR(on.assist_t_N[1].to_double(), scale * kF_t2_N, kForceTol_N);
+  EXPECT_NEAR(on.force_tangential_N.to_double(), off.force_tangential_N.to_double(), 1e-9);
+  for (std::size_t j = 0; j < 6; ++j) {
+    double expect = 0.0;
+    for (std::size_t a = 0; a < 3; ++a) {
+      expect += c.rd.J_base_tool(a, j).to_double() *
+                (on.assist_t_N[0].to_double() * c.t1[a] + on.assist_t_N[1].to_double() * c.t2[a]);
+    }
+    EXPECT_NEAR(tau_on[j].to_double() - tau_off[j].to_double(), expect, kForceTol_N) << "joint " << j;
+  }
+  c.params.force_gain = QGain::zero();
+  TorusControlOut zero_gain;
+  (void)torques(wire::FtStatus::kOk, zero_gain);
+  EXPECT_EQ(zero_gain.assist_t_N[0].raw, 0);
+  EXPECT_EQ(zero_gain.assist_t_N[1].raw, 0);
+}
+
 TEST(TorusTool, WireParametersAreChecked) {
   runtime::ToolState state;
   runtime::reset_tool_state(kTorusTool, state);
@@ -199,6 +255,14 @@ TEST(TorusTool, WireParametersAreChecked) {
   EXPECT_NEAR(p.geometry.L1_m.to_double(), 0.3, 1e-8);
   EXPECT_NEAR(p.geometry.C_m[0].to_double(), kTorusCentreDefaultX_mm * 1e-3, 1e-8);
   EXPECT_NEAR(p.orient_kp_Nm_per_rad.to_double(), kTorusOrientKpDefault_mNm_per_rad * 1e-3, 1e-4);
+  EXPECT_TRUE(runtime::set_tool_param(kTorusTool, state, kParamTorusForceGain_permille, 5000,
+                                      kRate_Hz));
+  EXPECT_TRUE(runtime::set_tool_param(kTorusTool, state, kParamTorusForceMax_mN, 12000, kRate_Hz));
+  EXPECT_FALSE(runtime::set_tool_param(kTorusTool, state, kParamTorusForceGain_permille,
+                                       kTorusForceGainMax_permille + 1, kRate_Hz));
+  const TorusParams pf = torus_params(state.params);
+  EXPECT_NEAR(pf.force_gain.to_double(), 5.0, 1e-4);
+  EXPECT_NEAR(pf.force_max_N.to_double(), 12.0, 1e-4);
   // The tool writes its state words: θ in µrad.
   Case c(0.003);
   runtime::ToolState st;

@@ -5,6 +5,7 @@
 // holds it in the corner (10 N over 12000 N/m is 0.8 mm).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 
 #include "haptos/tools/shift/shift_tool.hpp"
@@ -50,6 +51,40 @@ TEST(ShiftCornerRig, RefusesANonPassiveWall) {
   spec.release_s = 0.3;
   const CornerRunResult r = run_corner(spec, HAPTOS_MODELS_DIR);
   EXPECT_FALSE(r.params_accepted);
+}
+
+// The sweep's limit on a reduced grid (haptos-shift-sweep prints the full table, README): both
+// corners of the wide pattern with the default wall damping (20 N·s/m). At 4 kHz and n = 2 the
+// wall is stable at 64 kN/m and not at 100 kN/m, which the firmware's passivity guard still
+// admits there (D > K T / 2 = 12.5 N·s/m): the limit the sweep reports. At 1 kHz and the default
+// n = 12 the 100 kN/m wall, refused by the guard (K T / 2 = 50 N·s/m), run past it is stable:
+// the guard is conservative there.
+bool stable_at(std::uint32_t rate_Hz, std::int32_t n, std::int32_t k, bool past_guard) {
+  bool stable = true;
+  for (const Corner c : {Corner::kBlock, Corner::kOuter}) {
+    CornerRunSpec spec;
+    spec.rate_Hz = rate_Hz;
+    spec.lame_n = n;
+    spec.wall_stiffness_N_per_m = k;
+    spec.past_guard = past_guard;
+    spec.corner = c;
+    const CornerRunResult r = run_corner(spec, HAPTOS_MODELS_DIR);
+    std::printf("%u Hz, n %d, K %d, corner %d: accepted %d, hold %.3f mm, release %.3f mm, "
+                "energy gain %.3g J, fault %d\n",
+                rate_Hz, n, k, static_cast<int>(c), r.params_accepted ? 1 : 0,
+                r.hold_amplitude_m * 1e3, r.release_amplitude_m * 1e3, r.energy_gain_J,
+                r.faulted ? 1 : 0);
+    stable = stable && r.stable();
+  }
+  return stable;
+}
+
+TEST(ShiftCornerSweep, ReducedGridFindsTheStiffnessLimit) {
+  constexpr std::int32_t kStableK_N_per_m = 64000;
+  constexpr std::int32_t kUnstableK_N_per_m = 100000;
+  EXPECT_TRUE(stable_at(4000, 2, kStableK_N_per_m, false));
+  EXPECT_FALSE(stable_at(4000, 2, kUnstableK_N_per_m, false));
+  EXPECT_TRUE(stable_at(1000, tools::shift::kLameExponentDefault, kUnstableK_N_per_m, true));
 }
 
 }  // namespace

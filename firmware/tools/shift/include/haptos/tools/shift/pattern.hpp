@@ -48,7 +48,7 @@ namespace haptos::tools::shift {
 
 using robot::QForce;
 using robot::QVel;
-using QGain = fx::Q<16>;  // N/m, N·s/m: ±32768, 1.5e-5
+using QGain = fx::Q<12>;  // N/m, N·s/m: ±524288, 2.4e-4 (walls up to 100 kN/m for the sweep)
 using Vec2Len = fx::Vec<2, QLen>;
 using Vec2Vel = fx::Vec<2, QVel>;
 using Vec2Force = fx::Vec<2, QForce>;

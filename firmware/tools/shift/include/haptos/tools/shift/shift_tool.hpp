@@ -23,7 +23,8 @@
 //   5 torus_damping_N_s_per_m    (0 .. 500, default 40)       the torus's D (D > K T / 2)
 //   6 preset                     0 wide (default), 1 narrow   (pattern.hpp)
 //   7 lame_n                     even, 2 .. 40, default 12    (seed 000 §4.3)
-//   8 wall_stiffness_N_per_m     (0 .. 20000, default 12000; stable at every n, corner_rig)
+//   8 wall_stiffness_N_per_m     (0 .. 100000, default 12000; stable at every n, corner_rig;
+//                                haptos-shift-sweep finds the limit, README)
 //   9 wall_damping_N_s_per_m     (0 .. 500, default 20)       D > K T / 2 like every wall
 //   10 detent_depth_um           d (1000 .. 20000, default 8000; the preset must hold it:
 //                                pattern.hpp detent_valid)
@@ -70,7 +71,7 @@ inline constexpr std::uint16_t kParamAssistMax_mN = 13;
 inline constexpr std::uint16_t kParamAssistOn_mN = 14;
 inline constexpr std::uint16_t kParamKnobMass_g = 15;
 
-inline constexpr std::int32_t kWallStiffnessMax_N_per_m = 20'000;
+inline constexpr std::int32_t kWallStiffnessMax_N_per_m = 100'000;
 inline constexpr std::int32_t kWallStiffnessDefault_N_per_m = 12'000;
 inline constexpr std::int32_t kWallDampingMax_N_s_per_m = 500;
 inline constexpr std::int32_t kWallDampingDefault_N_s_per_m = 20;
@@ -152,10 +153,15 @@ struct ShiftConfig {
 [[nodiscard]] bool shift_config(const std::array<std::int32_t, runtime::kMaxToolParams>& params,
                                 ShiftConfig& out) noexcept;
 
-// The tool's private state (tool_memory): all-zero on selection.
+// The tool's private state (tool_memory): all-zero on selection. The configuration is converted
+// from the parameters once and again only when they change (a kSetParam between cycles), not
+// every cycle: it is a third of the cycle's work otherwise (shift_bench.cpp).
 struct ShiftMemory {
   torus::TorusControlMemory torus{};
   KnobState knob{};
+  std::uint32_t config_valid = 0;
+  std::array<std::int32_t, runtime::kMaxToolParams> config_params{};
+  ShiftConfig config{};
 };
 
 // One cycle's pattern quantities, for the tool's words and the tests.

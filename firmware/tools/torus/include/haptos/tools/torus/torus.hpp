@@ -9,6 +9,11 @@
 //     tau_Nm as the tool step received it (zeroed). It adds everything: the constraint force
 //     through Jᵀ, the wrist's orientation PD, your bias, the gravity/friction compensation. Call
 //     it once per cycle; it does not touch ToolState::words (fill them yourself from `out`).
+//     A tool that needs θ and θ̇ for its own law first calls torus_observe and hands the
+//     observation to the torus_control overload that takes it: one closest-point query a cycle.
+//   - The tangential force loop (params.force_gain, below) amplifies the hand's tangential force;
+//     a tool that renders forces along the surface (the shift pattern) sets the gain to 0, since
+//     the loop would divide them by 1 + G as well.
 //   - TorusBias.Q_theta_Nm_per_rad: a generalized force in (θ1, θ2) (N·m per rad of each virtual
 //     joint, the virtual joint torque, seed 000 eq. 4.18/5.1): walls, detents and assist along
 //     the surface. It is rendered as the minimum-norm tangential force f = (J_E⁺)ᵀ Q at the
@@ -126,6 +131,25 @@ using NullSpaceFilter = fx::Mat<6, 6, fx::Q30>;
 //   8..10 centre_x/y/z_mm     C, base frame (-2000 .. 2000, default (648, 141, 850))
 //   11 orient_kp_mNm_per_rad  wrist PD stiffness (0 .. 200000, default 20000)
 //   12 orient_kd_mNm_s_per_rad wrist PD damping (0 .. 20000, default 1500)
+//   13 force_gain_permille    G of the tangential force loop (0 .. 40000, default 20000: 20)
+//   14 force_max_mN           cap of the force loop's added force (0 .. 60000, default 40000)
+// The tangential force loop (force feedback, seed 000 §1.2's "friction assist" on the torus):
+// along t1, t2 the tool adds G times the hand's measured tangential force (the F/T force, base
+// axes), beyond a deadband kForceDeadband_N, capped at force_max. Along the surface the arm
+// then moves under (1 + G) f_hand: its inertia and the friction the compensation leaves are felt
+// divided by 1 + G (HIL torus-sweep: 24.2 N felt at G = 0, 3.3 N at 10, 1.9 N at 20). Normal to
+// the surface nothing changes (the constraint renders the wall). Stability: along a tangent the
+// loop is the arm's mass m against the hand Z_h(s) = b_h + k_h / s with the gain 1 + G H(s), H
+// the F/T filter (τ_f = 5 ms, estimator.hpp), and one period's delay. Continuous, the
+// characteristic polynomial m τ_f s³ + (m + τ_f b_h) s² + (τ_f k_h + (1 + G) b_h) s + (1 + G) k_h
+// is Hurwitz (Routh) iff (m + τ_f b_h)(τ_f k_h + (1 + G) b_h) > m τ_f (1 + G) k_h, true for every
+// G with the scripted hand (300 N/m, 20 N·s/m: b_h > τ_f k_h). Sampled, the delay bounds G: the
+// loop's crossover (1 + G) b_h / m must stay below the filter's and the delay's corner, so the
+// bound scales with m / b_h. The sampled model of one tangent (torus_force_loop_test.cpp: 1 and
+// 4 kHz, zero-order hold, the filter, one period's delay) is stable at G = 20 for every m from
+// 0.5 kg (the PUMA's handle, with its reflected armature, is several kg in every direction) and
+// diverges at G = 40 with m = 0.5 kg at 1 kHz: the table's maximum 40 needs m >= 2 kg. The cap
+// bounds what a sensor fault or a hand slamming the handle can make the tool push.
 // Default geometry (checked with the double model over θ1 ∈ ±40°, θ2 ∈ ±60° by
 // tests/unit/sim/twins/torus/torus_reach_test.cpp): E(0, 0) = C + (0, 0, L1 + L2) =
 // (0.648, 0.141, 1.150) m is the handle at the PUMA pose q = (0.55, 0, -0.1, -0.5, -1.15, 0) rad,
@@ -144,6 +168,8 @@ inline constexpr std::uint16_t kParamTorusCentreY_mm = 9;
 inline constexpr std::uint16_t kParamTorusCentreZ_mm = 10;
 inline constexpr std::uint16_t kParamTorusOrientKp_mNm_per_rad = 11;
 inline constexpr std::uint16_t kParamTorusOrientKd_mNm_s_per_rad = 12;
+inline constexpr std::uint16_t kParamTorusForceGain_permille = 13;
+inline constexpr std::uint16_t kParamTorusForceMax_mN = 14;
 
 inline constexpr std::int32_t kTorusStiffnessMax_N_per_m = 20'000;
 inline constexpr std::int32_t kTorusStiffnessDefault_N_per_m = 16'000;
@@ -163,9 +189,16 @@ inline constexpr std::int32_t kTorusOrientKpMax_mNm_per_rad = 200'000;
 inline constexpr std::int32_t kTorusOrientKpDefault_mNm_per_rad = 20'000;
 inline constexpr std::int32_t kTorusOrientKdMax_mNm_s_per_rad = 20'000;
 inline constexpr std::int32_t kTorusOrientKdDefault_mNm_s_per_rad = 1'500;
+inline constexpr std::int32_t kTorusForceGainMax_permille = 40'000;
+inline constexpr std::int32_t kTorusForceGainDefault_permille = 20'000;
+inline constexpr std::int32_t kTorusForceMaxMax_mN = 60'000;
+inline constexpr std::int32_t kTorusForceMaxDefault_mN = 40'000;
+// Below this tangential hand force the loop adds nothing: 4x the sensor's noise (1/16 N, the
+// ATI's resolution, sim/devices/ati), so a hand-off handle is not pushed around by noise x G.
+inline constexpr double kForceDeadband_N = 0.25;
 
 // The torus's own entries (without the three compensation entries that precede them).
-inline constexpr std::size_t kTorusParamCount = 9;
+inline constexpr std::size_t kTorusParamCount = 11;
 inline constexpr runtime::ToolParam kTorusOwnParams[kTorusParamCount] = {
     {kParamTorusStiffness_N_per_m, "stiffness_N_per_m", wire::WireUnit::none, 0,
      kTorusStiffnessMax_N_per_m, kTorusStiffnessDefault_N_per_m},
@@ -185,6 +218,10 @@ inline constexpr runtime::ToolParam kTorusOwnParams[kTorusParamCount] = {
      kTorusOrientKpMax_mNm_per_rad, kTorusOrientKpDefault_mNm_per_rad},
     {kParamTorusOrientKd_mNm_s_per_rad, "orient_kd_mNm_s_per_rad", wire::WireUnit::none, 0,
      kTorusOrientKdMax_mNm_s_per_rad, kTorusOrientKdDefault_mNm_s_per_rad},
+    {kParamTorusForceGain_permille, "force_gain_permille", wire::WireUnit::none, 0,
+     kTorusForceGainMax_permille, kTorusForceGainDefault_permille},
+    {kParamTorusForceMax_mN, "force_max_mN", wire::WireUnit::mN, 0, kTorusForceMaxMax_mN,
+     kTorusForceMaxDefault_mN},
 };
 
 // --- controller -------------------------------------------------------------------------------
@@ -195,6 +232,8 @@ struct TorusParams {
   TorusGeometry geometry{};
   QGain orient_kp_Nm_per_rad{};       // wrist PD of eq. 5.64, the same on joints 4..6
   QGain orient_kd_Nm_s_per_rad{};
+  QGain force_gain{};                 // G of the tangential force loop (0: off)
+  QForce force_max_N{};               // cap of its added force
 };
 
 struct TorusBias {
@@ -222,12 +261,30 @@ struct TorusControlOut {
   QForce force_tangential_N{};                  // the magnitude of its part along t1, t2
   fx::Vec<2, QForce> force_t_N{};               // its components along t1, t2
   fx::Vec3_Q30 orientation_error{};             // vec of the error quaternion, base axes
+  fx::Vec<2, QForce> assist_t_N{};              // the force loop's added force along t1, t2
 };
+
+// The tangential force loop's added force along (t1, t2) of `pt`: G (|f_t| - deadband) f_t / |f_t|
+// with f_t the tangential part of the hand force f_hand (base axes), capped at force_max; zero
+// inside the deadband.
+[[nodiscard]] fx::Vec<2, QForce> torus_force_assist(const TorusParams& params, const TorusPoint& pt,
+                                                    const Vec3<QForce>& f_hand_N) noexcept;
+
+// What torus_control computes first from the handle: its closest point and θ̇ (the shift tool
+// reads them for its pattern and hands them back, so the query runs once per cycle).
+struct TorusObservation {
+  TorusClosest closest{};
+  fx::Vec<2, QThetaRate> theta_rate_rad_per_s{};
+  TorusPoint at_closest{};  // torus_point at closest.theta
+};
+[[nodiscard]] TorusObservation torus_observe(const TorusParams& params, const ToolInput& in,
+                                             const TorusControlMemory& memory) noexcept;
 
 using WireParams = std::array<std::int32_t, runtime::kMaxToolParams>;
 
 // The torus parameters from wire values: the compensation from positions 0..2, the torus's own
-// nine (in kTorusOwnParams order) from positions first .. first + 8 (3 in the torus tool's table).
+// eleven (in kTorusOwnParams order) from positions first .. first + 10 (3 in the torus tool's
+// table).
 [[nodiscard]] TorusParams torus_params(const WireParams& values, std::size_t first = 3) noexcept;
 // The defaults of every table entry, converted.
 [[nodiscard]] TorusParams torus_default_params() noexcept;
@@ -235,8 +292,12 @@ using WireParams = std::array<std::int32_t, runtime::kMaxToolParams>;
 [[nodiscard]] bool torus_wire_ok(const WireParams& values, std::uint32_t rate_Hz,
                                  std::size_t first = 3) noexcept;
 
-// τ += Jᵀ [R_v S(K e + D ė)] + (J_E⁺)ᵀ-force of the bias + wrist PD + compensation.
+// τ += Jᵀ [R_v S(K e + D ė) + force loop] + (J_E⁺)ᵀ-force of the bias + wrist PD + compensation.
 void torus_control(const TorusParams& params, const ToolInput& in, TorusControlMemory& memory,
                    const TorusBias& bias, TorusControlOut& out, JointArray<QTorque>& tau_Nm) noexcept;
+// The same with this cycle's torus_observe (made with the same params, in and memory).
+void torus_control(const TorusParams& params, const ToolInput& in, TorusControlMemory& memory,
+                   const TorusObservation& obs, const TorusBias& bias, TorusControlOut& out,
+                   JointArray<QTorque>& tau_Nm) noexcept;
 
 }  // namespace haptos::tools::torus

@@ -13,6 +13,7 @@
 //   13      torus_closest flags (1 on the axis, 2 on the centre circle)
 //   14, 15  θ̇1, θ̇2, µrad/s
 //   16..18  orientation error vec(q_d q⁻¹) (≈ half the rotation vector), millionths
+//   19, 20  the tangential force loop's added force along t1, t2, mN (not in 8..11)
 #pragma once
 
 #include <array>
@@ -37,6 +38,8 @@ inline constexpr std::size_t kTorusStateFlags = 13;
 inline constexpr std::size_t kTorusStateTheta1Rate_urad_per_s = 14;
 inline constexpr std::size_t kTorusStateTheta2Rate_urad_per_s = 15;
 inline constexpr std::size_t kTorusStateOrientationError_micro = 16;  // x, y, z at 16, 17, 18
+inline constexpr std::size_t kTorusStateAssistT1_mN = 19;
+inline constexpr std::size_t kTorusStateAssistT2_mN = 20;
 
 inline constexpr std::size_t kTorusToolParams = kCompensationParams + kTorusParamCount;
 static_assert(kTorusToolParams <= runtime::kMaxToolParams, "the torus's table must fit ToolState");

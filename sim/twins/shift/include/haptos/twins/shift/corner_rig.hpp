@@ -55,10 +55,15 @@ struct CornerRunSpec {
   double push_depth_m = 0.01;
   double hold_s = 0.6;
   double release_s = 0.4;
+  // Past the firmware's guard: a wall the tool refuses (D <= K T / 2, wall_tool.hpp) is written
+  // into the tool's parameters directly, so the sweep finds where the loop really goes unstable,
+  // not only where the guard stops it (the firmware itself never runs such a wall).
+  bool past_guard = false;
 };
 
 struct CornerRunResult {
   bool params_accepted = false;  // the firmware took every parameter (passivity, ranges)
+  bool forced = false;           // refused, and written past the guard (spec.past_guard)
   bool faulted = false;
   double hold_amplitude_m = 0.0;
   double release_amplitude_m = 0.0;

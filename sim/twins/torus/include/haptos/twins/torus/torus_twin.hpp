@@ -56,7 +56,17 @@ struct TorusParamsD {
   TorusGeometryD geometry;
   double orient_kp_Nm_per_rad = 0.0;
   double orient_kd_Nm_s_per_rad = 0.0;
+  double force_gain = 0.0;   // G of the tangential force loop
+  double force_max_N = 0.0;  // its cap
 };
+
+// Same deadband as the firmware (torus.hpp kForceDeadband_N).
+inline constexpr double kForceDeadband_N = 0.25;
+
+// The tangential force loop's added force along (t1, t2) of pt for the hand force f_hand_N (base
+// axes): G (|f_t| - deadband) f_t / |f_t|, capped at force_max; zero inside the deadband.
+[[nodiscard]] Eigen::Vector2d torus_force_assist(const TorusParamsD& p, const TorusPointD& pt,
+                                                 const Eigen::Vector3d& f_hand_N);
 
 struct TorusMemoryD {
   bool initialized = false;
