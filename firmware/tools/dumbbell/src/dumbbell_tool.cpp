@@ -1,8 +1,6 @@
 // The dumbbell tool's cycle (dumbbell_tool.hpp): admittance → dumbbell_step → computed torque.
 #include "haptos/tools/dumbbell/dumbbell_tool.hpp"
 
-#include <cstring>
-#include <type_traits>
 
 #include "haptos/fx/accum.hpp"
 #include "haptos/fx/rotation.hpp"
@@ -36,63 +34,46 @@ constexpr QGain kAngleWallStiffness = QGain::from_double(kAngleWallStiffness_Nm_
 constexpr QGain kAngleWallDamping = QGain::from_double(kAngleWallDamping_Nm_s_per_rad);
 constexpr int kHalfAngleToAngle = 1;  // rotation_error gives sin(θ/2) k
 
-// The tool's private memory, all zero when just selected: copied out of ToolState::memory and
-// back once per cycle (0.4 kB) rather than viewed in place through tool_memory<T>, whose cast of
-// the byte block to T* the Cortex-M build rejects (-Wcast-align: T needs 4-byte alignment). The
-// model's state carries default member initialisers, so it is kept as bytes too.
+// The tool's private memory, all zero when just selected, viewed in place in ToolState::memory
+// through runtime::tool_memory<T> (as the torus, shift and coupling tools do). Its default member
+// initialisers never run there: `initialized` = 0 is what a freshly selected tool reads, and the
+// first cycle writes every field before it is used.
 struct DumbbellToolMemory {
   std::int32_t initialized;
-  std::int32_t q_centre_raw[4];  // the angle wall's centre: the handle's unit quaternion, Q30
-  std::int32_t alpha_raw;        // the estimator's velocity low-pass coefficient, Q30
-  std::int32_t twist_lp_raw[6];  // the desired twist through that low-pass, QVel
-  unsigned char state[sizeof(DumbbellState)];
+  fx::Quat q_centre;  // the angle wall's centre: the handle's unit quaternion at initialisation
+  runtime::QFraction alpha;                       // the estimator's velocity low-pass coefficient
+  fx::Vec<robot::kCartesianDim, robot::QVel> twist_lp;  // the desired twist through that low-pass
+  DumbbellState db;
 };
-static_assert(std::is_trivially_copyable_v<DumbbellToolMemory> &&
-                  sizeof(DumbbellToolMemory) <= runtime::kToolMemoryBytes,
-              "the tool's memory is plain data inside ToolState::memory");
+
+DumbbellToolMemory& dumbbell_memory(runtime::ToolState& state) {
+  return runtime::tool_memory<DumbbellToolMemory>(state);
+}
 
 constexpr std::uint32_t kNsPerS = 1'000'000'000;
 
 // The handle's measured twist J q̇ (base axes), the start of the desired twist's low-pass.
 void start_twist_filter(const robot::RobotData& rd, std::uint32_t rate_Hz,
                         DumbbellToolMemory& mem) {
-  mem.alpha_raw =
-      runtime::lowpass_alpha_cutoff(kNsPerS / rate_Hz, kEstimatorVelocityCutoff_mHz).raw;
+  mem.alpha = runtime::lowpass_alpha_cutoff(kNsPerS / rate_Hz, kEstimatorVelocityCutoff_mHz);
   for (std::size_t r = 0; r < robot::kCartesianDim; ++r) {
     fx::Accum<robot::QJac::kFracBits + robot::QJointVel::kFracBits> acc;
     for (std::size_t j = 0; j < robot::kMaxJoints; ++j) {
       acc.add_product(rd.J_base_tool(r, j), rd.qd[j]);
     }
-    mem.twist_lp_raw[r] = fx::round<robot::QVel>(acc).raw;
+    mem.twist_lp[r] = fx::round<robot::QVel>(acc);
   }
 }
 
 // v_lp += α (v_d - v_lp) for the six components, in place.
 void filter_twist(robot::Vec3<robot::QVel>& v, robot::Vec3<robot::QVel>& w,
                   DumbbellToolMemory& mem) {
-  const runtime::QFraction alpha = runtime::QFraction::from_raw(mem.alpha_raw);
   for (std::size_t a = 0; a < kAxes; ++a) {
-    const robot::QVel v_lp =
-        runtime::lowpass_step(robot::QVel::from_raw(mem.twist_lp_raw[a]), v[a], alpha);
-    const robot::QVel w_lp =
-        runtime::lowpass_step(robot::QVel::from_raw(mem.twist_lp_raw[kAxes + a]), w[a], alpha);
-    mem.twist_lp_raw[a] = v_lp.raw;
-    mem.twist_lp_raw[kAxes + a] = w_lp.raw;
-    v[a] = v_lp;
-    w[a] = w_lp;
+    mem.twist_lp[a] = runtime::lowpass_step(mem.twist_lp[a], v[a], mem.alpha);
+    mem.twist_lp[kAxes + a] = runtime::lowpass_step(mem.twist_lp[kAxes + a], w[a], mem.alpha);
+    v[a] = mem.twist_lp[a];
+    w[a] = mem.twist_lp[kAxes + a];
   }
-}
-
-fx::Quat load_centre(const DumbbellToolMemory& m) {
-  return fx::Quat{fx::Q30::from_raw(m.q_centre_raw[0]), fx::Q30::from_raw(m.q_centre_raw[1]),
-                  fx::Q30::from_raw(m.q_centre_raw[2]), fx::Q30::from_raw(m.q_centre_raw[3])};
-}
-
-void store_centre(const fx::Quat& q, DumbbellToolMemory& m) {
-  m.q_centre_raw[0] = q.w.raw;
-  m.q_centre_raw[1] = q.x.raw;
-  m.q_centre_raw[2] = q.y.raw;
-  m.q_centre_raw[3] = q.z.raw;
 }
 
 std::int32_t micro(fx::Q<28> x) { return safety::to_micro(x); }
@@ -174,10 +155,8 @@ void dumbbell_tool_step(const ToolInput& in, ToolState& state,
   if (in.robot == nullptr || in.robot_data == nullptr || in.rate_Hz == 0) {
     return;
   }
-  DumbbellToolMemory mem;
-  std::memcpy(&mem, state.memory.data(), sizeof(mem));
-  DumbbellState db;
-  std::memcpy(&db, mem.state, sizeof(db));
+  DumbbellToolMemory& mem = dumbbell_memory(state);
+  DumbbellState& db = mem.db;
   const DumbbellParams params = dumbbell_params(dumbbell_wire(state.params));
   const robot::RobotData& rd = *in.robot_data;
   const HandWrench hand = hand_wrench_base(in);
@@ -190,12 +169,12 @@ void dumbbell_tool_step(const ToolInput& in, ToolState& state,
   if (mem.initialized == 0 || !in.torque_on) {
     // Nobody feels the dumbbell: it rests on the measured handle (dumbbell_tool.hpp).
     dumbbell_init(params, rd.T_base_tool, db);
-    store_centre(fx::to_quaternion(dumbbell_handle_pose(params, db).R), mem);
+    mem.q_centre = fx::to_quaternion(dumbbell_handle_pose(params, db).R);
     start_twist_filter(rd, in.rate_Hz, mem);
     mem.initialized = 1;
   } else {
     const robot::Pose T_now = dumbbell_handle_pose(params, db);
-    const fx::Vec3_Q30 e_half = robot::rotation_error(fx::to_quaternion(T_now.R), load_centre(mem));
+    const fx::Vec3_Q30 e_half = robot::rotation_error(fx::to_quaternion(T_now.R), mem.q_centre);
     robot::Vec3<QPos> theta_k;
     for (std::size_t a = 0; a < kAxes; ++a) {
       theta_k[a] = fx::ldexp(fx::convert<QPos>(e_half[a]), kHalfAngleToAngle);
@@ -214,6 +193,8 @@ void dumbbell_tool_step(const ToolInput& in, ToolState& state,
   const DumbbellAccel accel = dumbbell_handle_accel(params, db);
   target.v_m_per_s = fx::convert<robot::QVel>(twist.v_m_per_s);
   target.w_rad_per_s = fx::convert<robot::QVel>(twist.w_rad_per_s);
+  target.v_ff_m_per_s = target.v_m_per_s;
+  target.w_ff_rad_per_s = target.w_rad_per_s;
   filter_twist(target.v_m_per_s, target.w_rad_per_s, mem);
   target.a_m_per_s2 = accel.a_m_per_s2;
   target.alpha_rad_per_s2 = accel.alpha_rad_per_s2;
@@ -222,8 +203,6 @@ void dumbbell_tool_step(const ToolInput& in, ToolState& state,
                                             compensation_params(state.params), target, hand,
                                             tau_Nm);
   write_words(db, target.T_base_handle, wrench, err, state);
-  std::memcpy(mem.state, &db, sizeof(db));
-  std::memcpy(state.memory.data(), &mem, sizeof(mem));
 }
 
 }  // namespace haptos::tools::dumbbell

@@ -32,6 +32,38 @@ constexpr double kTwoPi = 6.283185307179586;
 // ω_n = 2π f with f in mHz: 2π / 1000 rad/s per mHz, Q30 (6.3e-3, 9.3e-10 relative 1.5e-7).
 constexpr fx::Q30 kRadPerSPerMilliHz = fx::Q30::from_double(kTwoPi / 1000.0);
 constexpr int kCriticalDampingShift = 1;  // K_v = 2 ζ ω_n with ζ = 1
+constexpr std::int32_t kPermille = 1'000;
+
+// g(q) + friction of the arm (eq. 4.7's g and f̂), the friction taken at the desired joint speed
+// q̇_d = J⁺ [v_d; ω_d] (friction feed-forward). The plant's Coulomb friction is large on the PUMA
+// (joint 1: |G| Tc = 62.6 · 0.4 = 25 N·m, 35 N at the handle) and steps where a joint reverses;
+// compensated from the estimator's q̇ (gravity_tool.hpp's add_gravity_compensation) its sign
+// arrives the velocity filter's 8 ms late, and the PD alone meets the residue with F / (Λ K_p):
+// at 6 Hz and Λ = 5 kg, 1 mm per 7 N. q̇_d is the dumbbell's own speed, free of sensor noise; its
+// ramp (kDesiredCoulombBand_urad_per_s, dumbbell_tool.hpp) is sized for the supervisor's
+// torque-rate limit. Inside the ramp the rest of the level follows the torque that drives the
+// joint (M q̈_ref + C q̇: the hand's Jᵀ F and the law's - Jᵀ F cancel; at rest the PD's
+// correction), as the gravity tool does, so a resting arm holds against stiction.
+void add_feedforward_compensation(const runtime::ToolInput& in, const Compensation& c,
+                                  const HandWrench& hand,
+                                  const fx::Vec<robot::kMaxJoints, robot::QJointVel>& qd_d,
+                                  runtime::JointArray<runtime::QTorque>& tau_Nm) {
+  const runtime::QFraction s_g = fx::div<runtime::QFraction>(
+      fx::Q<0>::from_raw(c.gravity_permille), fx::Q<0>::from_raw(kPermille));
+  const runtime::QFraction s_f = fx::div<runtime::QFraction>(
+      fx::Q<0>::from_raw(c.friction_permille), fx::Q<0>::from_raw(kPermille));
+  const robot::RobotData& rd = *in.robot_data;
+  for (std::size_t j = 0; j < in.robot->n_joints && j < robot::kMaxJoints; ++j) {
+    fx::Accum<QJac::kFracBits + QForce::kFracBits> acc;
+    for (std::size_t a = 0; a < kAxes; ++a) {
+      acc.add_product(rd.J_base_tool(a, j), hand.f_N[a]);
+    }
+    const runtime::QTorque tau_drive = fx::round<runtime::QTorque>(acc) + tau_Nm[j];
+    tau_Nm[j] += fx::mul<runtime::QTorque>(s_g, rd.tau_gravity_Nm[j]) +
+                 friction_compensation(in.robot->drives[j], qd_d[j],
+                                       kDesiredCoulombBand_urad_per_s, tau_drive, s_f);
+  }
+}
 
 // The tool point's twist J q̇ rows [first, first + 3) (0: linear, 3: angular).
 Vec3<QVel> twist_part(const robot::RobotData& rd, std::size_t first) {
@@ -152,7 +184,18 @@ TrackingError computed_torque(const runtime::ToolInput& in, const TrackingGains&
   for (std::size_t j = 0; j < robot::kMaxJoints; ++j) {
     tau_Nm[j] = rd.tau_Nm[j];
   }
-  add_gravity_compensation(in, c, tau_Nm);
+  // q̇_d = J⁺ [v_d; ω_d] of the dumbbell's unfiltered twist (the friction acts on the true speed).
+  fx::Vec<kTask, QVel> twist_d;
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    twist_d[a] = target.v_ff_m_per_s[a];
+    twist_d[kAxes + a] = target.w_ff_rad_per_s[a];
+  }
+  fx::Vec<robot::kMaxJoints, robot::QJointVel> qd_d;
+  if (fx::dls_solve(rd.J_base_tool, twist_d, kDlsDamping, qd_d) != fx::SolveStatus::kOk) {
+    add_gravity_compensation(in, c, tau_Nm);
+    return err;
+  }
+  add_feedforward_compensation(in, c, hand, qd_d, tau_Nm);
   return err;
 }
 

@@ -16,7 +16,8 @@
 // motion dying out — the peak handle speed over the last 0.5 s of the 3 s run below half of the
 // peak over the first 0.5 s after the step. The dumbbell's masses (shaft and both wheels, its
 // geometry fixed, so It and I1 scale with them) are bisected on a log scale between 10 kg and 30 g
-// (the parameters' floor); the table gives the smallest stable total mass with its transverse
+// (the parameters' floor; with this geometry the model refuses masses below 81 g, whose locked
+// rolling M_r⁻¹ leaves its 1024 1/(kg·m²), so a result of 0.0814 kg is that format floor); the table gives the smallest stable total mass with its transverse
 // inertia It, per rate, tracking bandwidth (the coupling: tracking_mHz) and integrator substeps.
 //
 //   haptos-dumbbell-sweep [--rate 1000,4000] [--tracking-mHz 6000,12000] [--substeps 1,4]
@@ -104,10 +105,13 @@ Outcome run(const haptos::model::RobotModelD& twin, const Config& cfg, Test test
   const auto grams = [](double kg) {
     return std::max(tdb::kMassMin_g, static_cast<std::int32_t>(std::lround(kg * kGramsPerKg)));
   };
+  // Locked wheels first: every setting is checked as a whole set (dumbbell_wire_ok), and with
+  // free wheels a light wheel's rolling M_r⁻¹ leaves its format (below 0.2 kg of total mass),
+  // which refused the masses of the locked-wheel runs before they were tried.
   const std::pair<std::uint16_t, std::int32_t> settings[] = {
+      {tdb::kParamWheelsFree, 0},
       {tdb::kParamShaftMass_g, grams(kShaftShare * m_kg)},
       {tdb::kParamWheelMass_g, grams(kWheelShare * m_kg)},
-      {tdb::kParamWheelsFree, 0},
       {tdb::kParamSurfaceZ_mm, -tdb::kSurfaceZMax_mm},  // the plane out of reach: free flight
       {tdb::kParamTracking_mHz, cfg.tracking_mHz},
       {tdb::kParamSubsteps, cfg.substeps},
@@ -260,6 +264,7 @@ double transverse_inertia(double m_kg) {
       static_cast<std::int32_t>(std::lround(kShaftShare * m_kg * kGramsPerKg));
   state.params[tdb::kParamWheelMass_g - 1U] =
       static_cast<std::int32_t>(std::lround(kWheelShare * m_kg * kGramsPerKg));
+  state.params[tdb::kParamWheelsFree - 1U] = 0;  // as the runs: wheels locked
   return haptos::twins::dumbbell::params_from_wire(tdb::dumbbell_wire(state.params)).It;
 }
 

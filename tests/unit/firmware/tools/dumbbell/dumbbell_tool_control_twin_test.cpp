@@ -1,7 +1,8 @@
 // The dumbbell tool's computed-torque law (dumbbell_tool.hpp, seed 000 eq. 4.1-4.8) on the
 // PUMA 560 against the double-precision robot twin (sim/model):
 // 1. The torque of one cycle equals the double law at random states, targets and hand wrenches:
-//      τ = M q̈_ref + C q̇ + armature - Jᵀ F_hand + g + friction,  q̈_ref = J⁺(ẍ_d + K_v ė + K_p e - J̇ q̇)
+//      τ = M q̈_ref + C q̇ + armature - Jᵀ F_hand + g + friction(q̇_d),
+//      q̈_ref = J⁺(ẍ_d + K_v ė + K_p e - J̇ q̇),  q̇_d = J⁺ [v_d; ω_d]
 //    within 0.05 N·m. Where it comes from: the gravity tool's 0.01 N·m (issue 3) plus the RNEA of
 //    M q̈ + C q̇ at |q̈| up to 60 rad/s² (issue 3's inverse-dynamics bound scaled: 0.02 N·m) plus the
 //    DLS solve's relative 1e-6 of q̈ (solve.hpp) times |M| <= 4 kg·m² (0.0003 N·m) with margin 2x
@@ -9,10 +10,12 @@
 // 2. Closed loop: the double plant (M q̈ + C q̇ + g + f = τ + Jᵀ F_hand) under the fixed-point law
 //    follows a 5 cm circle at 0.5 Hz while the hand pushes 20 N and 1 N·m, with the tool's full
 //    friction compensation (eq. 4.7 assumes f̂ = f): the error obeys ë + K_v ė + K_p e = 0
-//    (eq. 4.8) but for what the law cannot cancel exactly — the Coulomb levels inside the gravity
-//    tool's smoothing band (up to 25 N·m on joint 1, ramped) and the one-period hold of τ. After
-//    five time constants of the PD it stays below 0.5 mm and 4 mrad (measured 0.35 mm, 2.5 mrad;
-//    with 80 % friction compensation 0.81 mm).
+//    (eq. 4.8) but for what the law cannot cancel exactly — the Coulomb levels inside the
+//    feed-forward's ramp at the desired joint speed (20 mrad/s, up to 25 N·m on joint 1) and the
+//    one-period hold of τ. After five time constants of the PD it stays below 0.5 mm and 4 mrad
+//    (measured: the position error below the 0.25 mm its Q24 square resolves, 0.59 mrad; with the
+//    estimator-q̇ compensation of session 3 0.35 mm, 2.5 mrad, and with 80 % friction
+//    compensation 0.81 mm).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -39,6 +42,7 @@ constexpr int kStates = 300;
 constexpr std::uint64_t kSeed = 61;
 constexpr double kDlsDamping = 0.002;  // dumbbell_tool.hpp's ρ
 constexpr double kMicro = 1e-6;
+constexpr double kDesiredCoulombBand_rad_per_s = kDesiredCoulombBand_urad_per_s * kMicro;
 constexpr double kMilli = 1e-3;
 constexpr double kTwoPi = 6.283185307179586;
 // Far from the PUMA's singularities (the tool's box keeps it there): σ_min(J) above this.
@@ -108,10 +112,12 @@ model::JointVector reference_torque(const model::RobotModelD& twin, const model:
   tau -= J.transpose() * F;
   const model::JointVector grav = model::gravity_torque(twin, d, q);
   const model::JointVector drive_hand = J.topRows<3>().transpose() * f_hand;
-  const double band = kCoulombBandDefault_urad_per_s * kMicro;
+  // The friction feed-forward at the desired joint speed q̇_d = J⁺ [v_d; ω_d].
+  const model::JointVector qd_d = J.transpose() * JJt.ldlt().solve(xd_dot);
   for (int j = 0; j < twin.n_joints; ++j) {
     const model::DriveD& dr = twin.drives[static_cast<std::size_t>(j)];
-    tau[j] += grav[j] + testing::friction_twin(dr, qd[j], band, drive_hand[j] + tau[j], s_f);
+    tau[j] += grav[j] + testing::friction_twin(dr, qd_d[j], kDesiredCoulombBand_rad_per_s,
+                                               drive_hand[j] + tau[j], s_f);
   }
   return tau;
 }
@@ -178,6 +184,8 @@ TEST(DumbbellControlTwin, TorqueMatchesDoubleLaw) {
     target.w_rad_per_s = vec_from<robot::QVel>(t.w);
     target.a_m_per_s2 = vec_from<robot::QAcc>(t.a);
     target.alpha_rad_per_s2 = vec_from<robot::QAcc>(t.alpha);
+    target.v_ff_m_per_s = target.v_m_per_s;
+    target.w_ff_rad_per_s = target.w_rad_per_s;
     runtime::JointArray<runtime::QTorque> tau{};
     const TrackingError err = computed_torque(in, g, c, target, hand_wrench_base(in), tau);
     ASSERT_EQ(err.solve, fx::SolveStatus::kOk);
@@ -227,6 +235,7 @@ TEST(DumbbellControlTwin, ClosedLoopTracksMovingTargetUnderHandWrench) {
         vec_from<robot::QVel>(kCircle_m * om * Eigen::Vector3d(-std::sin(ph), std::cos(ph), 0.0));
     target.a_m_per_s2 = vec_from<robot::QAcc>(-kCircle_m * om * om *
                                               Eigen::Vector3d(std::cos(ph), std::sin(ph), 0.0));
+    target.v_ff_m_per_s = target.v_m_per_s;
     model::jacobians(twin, d, q);
     testing::FixedState fs = testing::fixed_state(m, q, qd);
     set_sensor(d, f_hand, m_hand, fs.est);

@@ -34,7 +34,7 @@
 //   ė     = [v_d ; ω_d] - J q̇                               twist error (eq. 4.2-4.3)
 //   ẍ_ref = [a_d ; α_d] + K_v ė + K_p e                      outer PD on the task acceleration
 //   q̈_ref = J⁺ (ẍ_ref - J̇ q̇)                                eq. 4.4-4.5 (J⁺ damped, below)
-//   τ     = M(q) q̈_ref + C(q, q̇) q̇ + g(q) + f(q̇) - Jᵀ F_hand    eq. 4.7
+//   τ     = M(q) q̈_ref + C(q, q̇) q̇ + g(q) + f(q̇_d) - Jᵀ F_hand  eq. 4.7, q̇_d = J⁺ [v_d; ω_d]
 // Substituted into the arm's M q̈ + C q̇ + g + f = τ + Jᵀ F_hand (eq. 4.6) this leaves
 // J q̈ + J̇ q̇ = ẍ_ref, i.e. ë + K_v ė + K_p e = 0 (eq. 4.8): stable for positive gains. The
 // thesis states the PD on joint errors with θ̇_d = J⁻¹ ẋ_d, θ̈_d = J⁻¹(ẍ_d - J̇ θ̇); to first order
@@ -45,8 +45,9 @@
 //
 // J⁺ = Jᵀ (J Jᵀ + ρ² I)⁻¹ (damped least squares, fx/dls.hpp; seed 002 §3.6): the exact inverse far
 // from singularities (relative deviation ρ² / σ² = 4e-4 at the smallest singular value σ = 0.1 the
-// PUMA keeps inside the tool's box), bounded near them. g(q) and f(q̇) are the gravity tool's
-// compensation (gravity_tool.hpp), not written twice.
+// PUMA keeps inside the tool's box), bounded near them. g(q) and f are the gravity tool's
+// compensation (gravity_tool.hpp: friction_compensation, not written twice), f taken at q̇_d
+// (friction feed-forward: the estimator's q̇ gives the Coulomb step's sign 8 ms late).
 //
 // Formats: gains Q16 (1/s², 1/s: ±32768, 1.5e-5), pose error Q28 (m, rad), twist error QVel (Q23),
 // task and joint accelerations QAcc (Q17, ±16384 m/s², 7.6e-6) and QJointAcc (Q20, ±2048 rad/s²).
@@ -77,6 +78,10 @@ struct HandleTarget {
   robot::Vec3<robot::QVel> w_rad_per_s{};
   robot::Vec3<robot::QAcc> a_m_per_s2{};
   robot::Vec3<robot::QAcc> alpha_rad_per_s2{};
+  // The twist before the low-pass that matches the estimator (below): the friction feed-forward's
+  // desired joint speed q̇_d = J⁺ [v; ω].
+  robot::Vec3<robot::QVel> v_ff_m_per_s{};
+  robot::Vec3<robot::QVel> w_ff_rad_per_s{};
 };
 
 // Outer PD gains, translation and rotation separately (K_p 1/s², K_v 1/s).
@@ -168,6 +173,15 @@ template <int kF>
 // The estimator's velocity cutoff (servo_config.cpp kVelocityCutoff_mHz: 20 Hz), which the desired
 // twist's low-pass matches.
 inline constexpr std::uint32_t kEstimatorVelocityCutoff_mHz = 20'000;
+
+// The Coulomb ramp of the friction feed-forward at the desired joint speed q̇_d
+// (dumbbell_tool_control.cpp): 20 mrad/s. The supervisor lets a torque rise at its limit per
+// 0.1 s (servo_config.cpp kTorqueRiseTime_s; joint 1: 1 N·m per ms), so joint 1's Coulomb flip of
+// 2 · 25 N·m takes 50 ms whatever the tool asks; at the dumbbell's joint accelerations (about
+// 1.4 rad/s² for 1 m/s² at 0.7 m) the ±20 mrad/s ramp spreads the flip over about 30 ms centred on
+// the reversal, which the rate limit can follow. HIL dumbbell-free at 1 kHz: worst tracking
+// 1.66 mm; with a 2 mrad/s ramp the Y push's start alone left 2.27 mm (joint 1 reversing).
+inline constexpr std::int32_t kDesiredCoulombBand_urad_per_s = 20'000;
 
 inline constexpr std::size_t kDumbbellParams = 16;
 static_assert(kDumbbellParams <= runtime::kMaxToolParams, "the table must fit ToolState");
