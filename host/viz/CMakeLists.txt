@@ -22,6 +22,7 @@ haptos_host_library(haptos_viz
     src/osmesa_context.cpp
     src/overlay.cpp
     src/png_io.cpp
+    src/post_pass.cpp
     src/renderer.cpp
     src/robot_scene.cpp
     src/scene.cpp
@@ -52,29 +53,17 @@ target_include_directories(haptos_viz_telemetry PRIVATE
   $<TARGET_PROPERTY:haptos_tools,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:haptos_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
 
-# The tools' scenes (tool_scene.hpp), each where its tool's library (and, for the shift pattern,
-# the torus and the shift twin) exists, so the viewer builds while a tool does not: its frames are
-# then drawn as the plain telemetry scene. The tool libraries are linked for their parameter
-# tables, names and (PHANToM) the teacher's circle; nothing of them runs in a render but that.
-set(_viz_tool_needs_torus haptos_tool_torus)
-set(_viz_tool_needs_shift haptos_tool_shift haptos_tool_torus haptos_twin_shift)
-set(_viz_tool_needs_dumbbell haptos_tool_dumbbell)
-set(_viz_tool_needs_coupling haptos_tool_coupling)
-set(_viz_tool_needs_phantom haptos_tool_phantom)
-foreach(tool torus shift dumbbell coupling phantom)
-  set(_present 1)
-  foreach(dep ${_viz_tool_needs_${tool}})
-    if(NOT TARGET ${dep})
-      set(_present 0)
-    endif()
-  endforeach()
-  string(TOUPPER ${tool} _upper)
-  target_compile_definitions(haptos_viz_telemetry PUBLIC HAPTOS_VIZ_TOOL_${_upper}=${_present})
-  if(_present)
-    target_sources(haptos_viz_telemetry PRIVATE src/${tool}_scene.cpp)
-    target_link_libraries(haptos_viz_telemetry PUBLIC ${_viz_tool_needs_${tool}})
-  endif()
-endforeach()
+# The tools' scenes (tool_scene.hpp, one source per tool). The tool libraries are linked for their
+# parameter tables, names and (PHANToM) the teacher's circle; the shift pattern's geometry comes
+# from its double twin. Nothing of them runs in a render but that.
+target_sources(haptos_viz_telemetry PRIVATE
+  src/coupling_scene.cpp
+  src/dumbbell_scene.cpp
+  src/phantom_scene.cpp
+  src/shift_scene.cpp
+  src/torus_scene.cpp)
+target_link_libraries(haptos_viz_telemetry PUBLIC haptos_tool_torus haptos_tool_shift
+  haptos_twin_shift haptos_tool_dumbbell haptos_tool_coupling haptos_tool_phantom)
 
 # Command-line parsing is its own library so that the tests can check it without running a render.
 haptos_host_library(haptos_viz_cli
@@ -93,11 +82,7 @@ haptos_executable(haptos-viz SOURCES cli/main.cpp DEPS haptos_viz_cli)
 # Frames per second of the robot scenes; with the other benchmarks in build/<preset>/bench/.
 haptos_bench(bench_viz_render SOURCES bench/bench_render.cpp DEPS haptos_viz_cli)
 haptos_bench(bench_viz_telemetry SOURCES bench/bench_telemetry.cpp DEPS haptos_viz_telemetry)
-# The tools' scenes, once every tool they draw has its library (above).
-if(TARGET haptos_tool_torus AND TARGET haptos_tool_shift AND TARGET haptos_twin_shift AND
-   TARGET haptos_tool_dumbbell AND TARGET haptos_tool_coupling AND TARGET haptos_tool_phantom)
-  haptos_bench(bench_viz_tools SOURCES bench/bench_tools.cpp DEPS haptos_viz_telemetry)
-endif()
+haptos_bench(bench_viz_tools SOURCES bench/bench_tools.cpp DEPS haptos_viz_telemetry)
 foreach(bench bench_viz_render bench_viz_telemetry bench_viz_tools)
   if(TARGET ${bench})
     target_compile_definitions(${bench} PRIVATE

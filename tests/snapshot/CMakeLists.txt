@@ -19,21 +19,10 @@ target_compile_definitions(viz_snapshot_tests PRIVATE
   HAPTOS_VIZ_EXE="$<TARGET_FILE:haptos-viz>")
 add_dependencies(viz_snapshot_tests haptos-viz)
 
-# The virtual tools' goldens, once every tool the states use has its library (each tool's scene
-# is compiled into the viewer only then: host/viz/CMakeLists.txt).
-set(_tool_snapshot_deps haptos_tool_torus haptos_tool_shift haptos_twin_shift haptos_tool_dumbbell
-    haptos_tool_coupling haptos_tool_phantom)
-set(_tool_snapshots 1)
-foreach(dep ${_tool_snapshot_deps})
-  if(NOT TARGET ${dep})
-    set(_tool_snapshots 0)
-  endif()
-endforeach()
-if(_tool_snapshots)
-  haptos_test(viz_tool_snapshot_tests
-    SOURCES tool_snapshot_test.cpp tool_scenes.cpp
-    DEPS haptos_snapshot ${_tool_snapshot_deps}
-    LABELS snapshot)
-  target_compile_definitions(viz_tool_snapshot_tests PRIVATE
-    HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
-endif()
+# The virtual tools' goldens.
+haptos_test(viz_tool_snapshot_tests
+  SOURCES tool_snapshot_test.cpp tool_scenes.cpp
+  DEPS haptos_snapshot
+  LABELS snapshot)
+target_compile_definitions(viz_tool_snapshot_tests PRIVATE
+  HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")

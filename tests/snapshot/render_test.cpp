@@ -79,9 +79,14 @@ TEST(Render, AntiAliasingSmoothsEdges) {
   msaa.supersample = 1;
   msaa.multisample = 4;
   Renderer multisampled(msaa);
+  RendererOptions post;
+  post.supersample = 1;
+  post.fxaa = true;
+  Renderer fxaa(post);
   const Image hard = plain.render(scene, 320, 240);
   const Image supersampled = renderer().render(scene, 320, 240);  // the default, 2 × 2 samples
   const Image resolved = multisampled.render(scene, 320, 240);
+  const Image filtered = fxaa.render(scene, 320, 240);
   const int dark = luma(supersampled, 160, 120);
   const int light = luma(supersampled, 2, 2);
   ASSERT_LT(dark, 60);
@@ -92,13 +97,17 @@ TEST(Render, AntiAliasingSmoothsEdges) {
   const std::size_t none = mixed_pixels(hard, dark, light);
   const std::size_t ss = mixed_pixels(supersampled, dark, light);
   const std::size_t ms = mixed_pixels(resolved, dark, light);
+  const std::size_t fx = mixed_pixels(filtered, dark, light);
   EXPECT_EQ(none, 0u);
   EXPECT_GT(ss, 200u);
   EXPECT_GT(ms, 200u);
+  // FXAA blends a band about two pixels wide along the outline its luma test finds (616 pixels
+  // measured): at least half of the ≈ 330 the outline crosses must come out mixed.
+  EXPECT_GT(fx, 165u);
   std::printf(
       "render: edge pixels blended: %zu without anti-aliasing, %zu at 2x2 supersampling, "
-      "%zu at 4x multisampling\n",
-      none, ss, ms);
+      "%zu at 4x multisampling, %zu with FXAA\n",
+      none, ss, ms, fx);
 }
 
 TEST(Render, LabelTextIsDarkOnItsPanel) {

@@ -1,7 +1,7 @@
 // Frames per second of haptos-viz's telemetry scenes (issue 7), as --live and --video draw them:
 // per frame, a new TelemetryFrame → telemetry_scene (robot at the streamed angles, force arrow,
 // overlay; the wall for the wall tool) → render → pixels read back, with the camera fixed as a
-// sequence keeps it. 640 × 480 and 1280 × 720; none, 2 × 2 supersampling, 4× multisampling.
+// sequence keeps it. The sizes and anti-aliasing modes of bench_modes.hpp.
 // Reported, not judged: `./haptos bench viz`.
 #include <benchmark/benchmark.h>
 
@@ -11,6 +11,8 @@
 
 #include "haptos/viz/renderer.hpp"
 #include "haptos/viz/telemetry_scene.hpp"
+
+#include "bench_modes.hpp"
 
 namespace {
 
@@ -27,9 +29,7 @@ constexpr std::uint64_t kFramePeriod_ns = 16'666'667;
 void telemetry_frames(benchmark::State& state, std::uint16_t tool_id) {
   const int width = static_cast<int>(state.range(0));
   const int height = static_cast<int>(state.range(1));
-  viz::RendererOptions options;
-  options.supersample = static_cast<int>(state.range(2));
-  options.multisample = static_cast<int>(state.range(3));
+  viz::RendererOptions options = haptos::viz::bench::renderer_options(state);
   const viz::TelemetrySceneModel model{viz::load_urdf(kModels / "puma560.urdf"), {}};
   const double q0_rad[] = {0.0, kPi / 4, kPi, 0.0, kPi / 4, 0.0};
   haptos::wire::TelemetryFrame frame;
@@ -64,18 +64,12 @@ void telemetry_frames(benchmark::State& state, std::uint16_t tool_id) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void sizes(benchmark::internal::Benchmark* b) {
-  constexpr int kMsaaSamples = 4;  // llvmpipe's GL_MAX_SAMPLES
-  for (const auto& [ss, ms] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{1, kMsaaSamples}}) {
-    b->Args({640, 480, ss, ms});
-    b->Args({1280, 720, ss, ms});
-  }
-  b->ArgNames({"w", "h", "ss", "msaa"})->UseRealTime()->Unit(benchmark::kMillisecond);
-}
 
 constexpr std::uint16_t kGravityTool = 2;
 constexpr std::uint16_t kWallTool = 3;
-BENCHMARK_CAPTURE(telemetry_frames, puma560_gravity, kGravityTool)->Apply(sizes);
-BENCHMARK_CAPTURE(telemetry_frames, puma560_wall, kWallTool)->Apply(sizes);
+BENCHMARK_CAPTURE(telemetry_frames, puma560_gravity, kGravityTool)
+    ->Apply(haptos::viz::bench::sizes_and_modes);
+BENCHMARK_CAPTURE(telemetry_frames, puma560_wall, kWallTool)
+    ->Apply(haptos::viz::bench::sizes_and_modes);
 
 }  // namespace

@@ -2,8 +2,8 @@
 // new TelemetryFrame (the tool's words moving: the torus angles sweeping, the shift knob along
 // its bar, the dumbbell's wheels turning, the virtual UR5e swinging, the PHANToM tip pressing in
 // and out of its plane, the guidance teacher going round) → telemetry_scene with its trail →
-// render → pixels read back, the camera fixed as a sequence keeps it. 640 × 480 and 1280 × 720;
-// none, 2 × 2 supersampling, 4× multisampling. Reported, not judged: `./haptos bench viz`.
+// render → pixels read back, the camera fixed as a sequence keeps it. The sizes and anti-aliasing
+// modes of bench_modes.hpp. Reported, not judged: `./haptos bench viz`.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -19,6 +19,8 @@
 #include "haptos/tools/torus/torus_tool.hpp"
 #include "haptos/viz/renderer.hpp"
 #include "haptos/viz/telemetry_scene.hpp"
+
+#include "bench_modes.hpp"
 
 namespace {
 
@@ -40,9 +42,7 @@ void tool_frames(benchmark::State& state, const char* urdf, std::uint16_t tool,
                  std::vector<double> q0, const Animate& animate) {
   const int width = static_cast<int>(state.range(0));
   const int height = static_cast<int>(state.range(1));
-  viz::RendererOptions options;
-  options.supersample = static_cast<int>(state.range(2));
-  options.multisample = static_cast<int>(state.range(3));
+  viz::RendererOptions options = haptos::viz::bench::renderer_options(state);
   const viz::TelemetrySceneModel model{viz::load_urdf(kModels / urdf), {}};
   wire::TelemetryFrame frame;
   frame.n_joints = static_cast<std::uint8_t>(q0.size());
@@ -77,14 +77,6 @@ void tool_frames(benchmark::State& state, const char* urdf, std::uint16_t tool,
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-void sizes(benchmark::internal::Benchmark* b) {
-  constexpr int kMsaaSamples = 4;  // llvmpipe's GL_MAX_SAMPLES
-  for (const auto& [ss, ms] : {std::pair{1, 0}, std::pair{2, 0}, std::pair{1, kMsaaSamples}}) {
-    b->Args({640, 480, ss, ms});
-    b->Args({1280, 720, ss, ms});
-  }
-  b->ArgNames({"w", "h", "ss", "msaa"})->UseRealTime()->Unit(benchmark::kMillisecond);
-}
 
 const std::vector<double> kPumaTorusPose = {0.55, 0.0, -0.1, -0.5, -1.15, 0.0};
 
@@ -155,11 +147,11 @@ void phantom_guidance(benchmark::State& s) {
               });
 }
 
-BENCHMARK(torus)->Apply(sizes);
-BENCHMARK(shift)->Apply(sizes);
-BENCHMARK(dumbbell)->Apply(sizes);
-BENCHMARK(coupling)->Apply(sizes);
-BENCHMARK(phantom_contact)->Apply(sizes);
-BENCHMARK(phantom_guidance)->Apply(sizes);
+BENCHMARK(torus)->Apply(haptos::viz::bench::sizes_and_modes);
+BENCHMARK(shift)->Apply(haptos::viz::bench::sizes_and_modes);
+BENCHMARK(dumbbell)->Apply(haptos::viz::bench::sizes_and_modes);
+BENCHMARK(coupling)->Apply(haptos::viz::bench::sizes_and_modes);
+BENCHMARK(phantom_contact)->Apply(haptos::viz::bench::sizes_and_modes);
+BENCHMARK(phantom_guidance)->Apply(haptos::viz::bench::sizes_and_modes);
 
 }  // namespace

@@ -141,6 +141,7 @@ ParseResult parse_command_line(int argc, const char* const* argv) {
   std::optional<double> snapshot_s;
   int supersample = kDefaultSupersample;
   int multisample = 0;
+  bool fxaa = false;
   Options options;
   TelemetryOptions& t = options.telemetry;
   double duration_s = LiveSource{}.duration_s;
@@ -172,7 +173,10 @@ ParseResult parse_command_line(int argc, const char* const* argv) {
   app.add_option(
       "--msaa", multisample,
       "multisample anti-aliasing with N samples a pixel (2 or 4) instead of supersampling: "
-      "about the cost of none, for speed");
+      "about half the frame rate of none");
+  app.add_flag("--fxaa", fxaa,
+               "FXAA post-pass anti-aliasing instead of supersampling: the fastest, for live "
+               "views and videos");
 
   ParseResult result;
   try {
@@ -266,6 +270,11 @@ ParseResult parse_command_line(int argc, const char* const* argv) {
     v.preset = *preset;
     if (!camera.empty()) v.camera = parse_camera(camera);
     v.title = title;
+    if (fxaa && multisample != 0)
+      throw std::invalid_argument("--fxaa and --msaa exclude each other; choose one");
+    if (fxaa && app.count("--supersample") > 0 && supersample > 1)
+      throw std::invalid_argument("--fxaa and --supersample exclude each other; choose one");
+    if (fxaa) supersample = 1;
     if (multisample != 0) {
       if (app.count("--supersample") > 0 && supersample > 1) {
         throw std::invalid_argument("--msaa and --supersample exclude each other; choose one");
@@ -277,6 +286,7 @@ ParseResult parse_command_line(int argc, const char* const* argv) {
     }
     v.supersample = supersample;
     v.multisample = multisample;
+    v.fxaa = fxaa;
     result.options = options;
     result.action = ParseResult::Action::kRun;
   } catch (const std::invalid_argument& e) {

@@ -88,6 +88,7 @@ struct ViewOptions {
   std::string title;                 // drawn top left when not empty
   int supersample = kDefaultSupersample;
   int multisample = 0;  // samples a pixel instead of supersampling; 0 is off
+  bool fxaa = false;    // FXAA post pass instead of supersampling
   double fps = kDefaultFps;  // frames a second of --frames, --video and the live view
 };
 

@@ -93,6 +93,7 @@ int run(const Options& options, std::ostream& err) {
     RendererOptions renderer_options;
     renderer_options.supersample = options.view.supersample;
     renderer_options.multisample = options.view.multisample;
+    renderer_options.fxaa = options.view.fxaa;
     Renderer renderer(renderer_options);
     const Image image = renderer.render(scene, options.view.width_px, options.view.height_px);
     write(options.output, image);

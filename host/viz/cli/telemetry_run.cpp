@@ -126,6 +126,7 @@ RendererOptions renderer_options(const ViewOptions& v) {
   RendererOptions r;
   r.supersample = v.supersample;
   r.multisample = v.multisample;
+  r.fxaa = v.fxaa;
   return r;
 }
 

@@ -32,6 +32,13 @@ Eigen::Matrix4d clip_to_texture() {
 
 }  // namespace
 
+int shadow_map_side_px(int requested_px, int drawn_width_px, int drawn_height_px) {
+  const int longer_px = std::max(drawn_width_px, drawn_height_px);
+  int side_px = kMinShadowMap_px;
+  while (side_px * 2 <= longer_px && side_px * 2 <= requested_px) side_px *= 2;
+  return std::min(side_px, requested_px);
+}
+
 Eigen::Vector3f to_linear(const Rgba& c) {
   return {c.r * c.r, c.g * c.g, c.b * c.b};
 }

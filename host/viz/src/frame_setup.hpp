@@ -27,6 +27,14 @@ struct ShadowSetup {
 
 // An orthographic shadow camera along light 0 that sees the whole bounding sphere of `bounds`;
 // off when light 0 casts no shadow or there is nothing to cast one.
+// The shadow map's side: the largest power of two not above the drawn picture's longer side
+// (about one shadow texel per drawn pixel where the scene fills the view), at least
+// kMinShadowMap_px and at most the requested side. The shadow pass fills the whole map, so a map
+// larger than the picture costs more than the picture's own shading (1024² for a 640 × 480 frame
+// cost a quarter of it on llvmpipe, measured) without a visibly sharper shadow.
+inline constexpr int kMinShadowMap_px = 256;
+int shadow_map_side_px(int requested_px, int drawn_width_px, int drawn_height_px);
+
 ShadowSetup plan_shadow(const std::vector<DirectionalLight>& lights, const Bounds& bounds,
                         int map_px);
 

@@ -39,11 +39,16 @@ constexpr double kTipRadius_m = 0.004;
 constexpr double kTeacherRadius_m = 0.005;
 constexpr double kPhantomArrowShaft_m = 0.0018;
 constexpr float kPathWidth_px = 3.0f;
+constexpr float kGuidancePathWidth_px = 4.0f;  // the paths are what the guidance scene is about
 constexpr float kCircleWidth_px = 1.5f;
 constexpr Rgba kObjectColor{0.80f, 0.62f, 0.45f, 0.70f};
 constexpr Rgba kTeacher{0.10f, 0.60f, 0.25f, 1.0f};
 constexpr Rgba kCircleColor{0.45f, 0.65f, 0.50f, 1.0f};
 constexpr Rgba kTrainee{0.15f, 0.30f, 0.80f, 1.0f};
+// The guidance scene is seen from high above the front of the circle: from the iso corner the
+// device's lower arm and tip stand in front of the circle's far side, where the paths behind the
+// tip run, and hid them. From above, the arm covers only a short stretch next to the tip.
+const Eigen::Vector3d kGuidanceViewFrom(0.45, -0.35, 1.0);
 
 Eigen::Vector3d to_m(const fx::Vec<3, robot::QPos>& v) {
   return Eigen::Vector3d(v[0].to_double(), v[1].to_double(), v[2].to_double());
@@ -169,14 +174,17 @@ ToolSceneOut add_phantom_scene(Scene& scene, const ToolSceneInput& in) {
     }
     const Eigen::Vector3d p_d_m = draw::words3(w, ph::kGuidanceTeacher_um, kMPerUm);
     teacher_path.push_back(p_d_m);
-    draw::polyline(scene, std::move(teacher_path), kTeacher, kPathWidth_px);
+    draw::polyline(scene, std::move(teacher_path), kTeacher, kGuidancePathWidth_px);
     // The thin circle after the thick path on it: lines write depth, so the later of two lines at
     // the same depth loses where they overlap.
     draw::polyline(scene, std::move(circle), kCircleColor, kCircleWidth_px);
     draw::point(scene, p_d_m, kTeacherRadius_m, kTeacher, "tool:teacher");
     draw::rod(scene, p_tip_m, p_d_m, 0.5 * kPhantomArrowShaft_m, draw::kError, "tool:error");
+    out.iso_from = kGuidanceViewFrom;
   }
-  draw::polyline(scene, std::move(tip_path), kTrainee, kPathWidth_px);
+  const bool guidance = in.frame.tool_id == ph::kPhantomGuidanceToolId;
+  draw::polyline(scene, std::move(tip_path), kTrainee,
+                 guidance ? kGuidancePathWidth_px : kPathWidth_px);
   out.focus = focus;  // the object or the circle and the tip: the workspace, not the device's base
   return out;
 }

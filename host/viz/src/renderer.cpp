@@ -18,6 +18,7 @@
 #include "haptos/viz/tessellate.hpp"
 #include "osmesa_context.hpp"
 #include "overlay.hpp"
+#include "post_pass.hpp"
 #include "shaders.hpp"
 
 namespace haptos::viz {
@@ -124,8 +125,9 @@ struct Renderer::Impl {
       throw VizError("renderer: multisample " + std::to_string(ms) +
                      " is neither 0 (off) nor 2 or more samples");
     }
-    if (ss > 1 && ms > 0) {
-      throw VizError("renderer: supersampling and multisampling exclude each other; choose one");
+    if ((ss > 1 ? 1 : 0) + (ms > 0 ? 1 : 0) + (options.fxaa ? 1 : 0) > 1) {
+      throw VizError(
+          "renderer: supersampling, multisampling and FXAA exclude each other; choose one");
     }
     GLint max_samples = 0;
     gl.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -356,56 +358,6 @@ struct Renderer::Impl {
     }
   }
 
-  void downsample(int ss) {
-    gl.BindFramebuffer(GL_FRAMEBUFFER, output_target.fbo);
-    gl.Viewport(0, 0, output_target.width_px, output_target.height_px);
-    gl.Disable(GL_DEPTH_TEST);
-    gl.Disable(GL_BLEND);
-    gl.UseProgram(programs.downsample.id);
-    gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_2D, scene_target.color);
-    gl.Uniform1i(programs.downsample.source, 0);
-    gl.Uniform1i(programs.downsample.factor, ss);
-    gl.BindVertexArray(empty_vao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-  }
-
-  // Averages each pixel's samples into the output (glBlitFramebuffer's resolve).
-  void resolve_samples() {
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, scene_target.fbo);
-    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output_target.fbo);
-    gl.BlitFramebuffer(0, 0, scene_target.width_px, scene_target.height_px, 0, 0,
-                       output_target.width_px, output_target.height_px, GL_COLOR_BUFFER_BIT,
-                       GL_NEAREST);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, output_target.fbo);
-    gl.Viewport(0, 0, output_target.width_px, output_target.height_px);
-  }
-
-  Image read_output() {
-    const int w = output_target.width_px;
-    const int h = output_target.height_px;
-    // RGBA is the layout of the framebuffer, so the driver copies rather than converts.
-    constexpr int kRgbaChannels = 4;
-    std::vector<std::uint8_t>& rgba = readback;
-    rgba.resize(static_cast<std::size_t>(w) * h * kRgbaChannels);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, output_target.fbo);
-    gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
-    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-    Image image = make_image(w, h);
-    for (int y = 0; y < h; ++y) {  // OpenGL's rows start at the bottom, the image's at the top
-      const std::uint8_t* src =
-          rgba.data() + static_cast<std::size_t>(h - 1 - y) * w * kRgbaChannels;
-      std::uint8_t* dst = image.rgb.data() + image.offset(0, y);
-      for (int x = 0; x < w; ++x, src += kRgbaChannels, dst += kRgbChannels) {
-        dst[0] = src[0];
-        dst[1] = src[1];
-        dst[2] = src[2];
-      }
-    }
-    return image;
-  }
-
   Image render(const Scene& scene, int w, int h) {
     if (w < 1 || h < 1 || w > kMaxImageSide_px || h > kMaxImageSide_px) {
       throw VizError("render: image size " + std::to_string(w) + "x" + std::to_string(h) +
@@ -417,7 +369,8 @@ struct Renderer::Impl {
     ensure_target(output_target, w, h, true, true);
     if (ss > 1) ensure_target(scene_target, w * ss, h * ss, true, true);
     if (multisampled) ensure_multisample_target(scene_target, w, h, options.multisample);
-    drawing = ss > 1 || multisampled ? &scene_target : &output_target;
+    if (options.fxaa) ensure_target(scene_target, w, h, true, true);
+    drawing = ss > 1 || multisampled || options.fxaa ? &scene_target : &output_target;
 
     std::vector<DrawItem> items;
     for (const Shape& shape : scene.shapes) append_draw_items(shape, items);
@@ -433,9 +386,11 @@ struct Renderer::Impl {
     frame.view_proj =
         (projection_matrix(scene.camera, aspect) * view_matrix(scene.camera)).cast<float>();
     const Bounds bounds = scene_bounds(scene);
-    frame.shadow = plan_shadow(frame.lights, bounds, options.shadow_map_px);
+    const int shadow_px =
+        shadow_map_side_px(options.shadow_map_px, drawing->width_px, drawing->height_px);
+    frame.shadow = plan_shadow(frame.lights, bounds, shadow_px);
     if (frame.shadow.on) {
-      ensure_target(shadow_target, options.shadow_map_px, options.shadow_map_px, false, true);
+      ensure_target(shadow_target, shadow_px, shadow_px, false, true);
       draw_shadow_map(items, frame);
     }
 
@@ -462,10 +417,11 @@ struct Renderer::Impl {
     draw_items(items, frame, true);
     gl.DepthMask(GL_TRUE);
 
-    if (ss > 1) downsample(ss);
-    if (multisampled) resolve_samples();
+    if (ss > 1) gl::downsample(gl, programs, empty_vao, scene_target, output_target, ss);
+    if (multisampled) gl::resolve_samples(gl, scene_target, output_target);
+    if (options.fxaa) gl::fxaa(gl, programs, empty_vao, scene_target, output_target);
     overlay.draw(gl, programs.overlay, scene, w, h);
-    Image image = read_output();
+    Image image = gl::read_pixels(gl, output_target, readback);
     evict_unused_meshes();
     if (const GLenum error = gl.GetError(); error != GL_NO_ERROR) {
       throw VizError("OpenGL: error " + std::to_string(error) + " while rendering a frame");

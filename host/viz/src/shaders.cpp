@@ -238,6 +238,50 @@ void main() {
 }
 )";
 
+// Fast approximate anti-aliasing (FXAA, T. Lottes, NVIDIA 2009/2011, the compact "FXAA PC 1"
+// variant) on the output-size picture: where the luma of a pixel's four diagonal neighbours
+// shows an edge, blend along the edge's direction with two or four bilinear taps (the source is
+// sampled with linear filtering). Flat areas (luma contrast below the threshold) pass through
+// unchanged, so the ground's grid and the shading stay as drawn. The five neighbourhood lookups
+// are texelFetch: on llvmpipe a filtered lookup costs about three unfiltered ones (measured).
+constexpr const char* kFxaaFragment = R"(
+uniform sampler2D u_source;
+uniform vec2 u_texel;  // 1 / source size
+out vec4 o_color;
+const float kSpanMax = 8.0;            // pixels the blend may reach along an edge
+const float kReduceMul = 1.0 / 8.0;    // how much a bright neighbourhood shortens it
+const float kReduceMin = 1.0 / 128.0;  // floor of that, against division by zero
+const float kContrastMin = 1.0 / 24.0; // luma range below which a pixel is not on an edge
+float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
+void main() {
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  ivec2 last = textureSize(u_source, 0) - 1;
+  vec3 m = texelFetch(u_source, px, 0).rgb;
+  float l_nw = luma(texelFetch(u_source, clamp(px + ivec2(-1, -1), ivec2(0), last), 0).rgb);
+  float l_ne = luma(texelFetch(u_source, clamp(px + ivec2(1, -1), ivec2(0), last), 0).rgb);
+  float l_sw = luma(texelFetch(u_source, clamp(px + ivec2(-1, 1), ivec2(0), last), 0).rgb);
+  float l_se = luma(texelFetch(u_source, clamp(px + ivec2(1, 1), ivec2(0), last), 0).rgb);
+  float l_m = luma(m);
+  float l_min = min(l_m, min(min(l_nw, l_ne), min(l_sw, l_se)));
+  float l_max = max(l_m, max(max(l_nw, l_ne), max(l_sw, l_se)));
+  if (l_max - l_min < kContrastMin) {
+    o_color = vec4(m, 1.0);
+    return;
+  }
+  vec2 uv = gl_FragCoord.xy * u_texel;
+  vec2 dir = vec2(-((l_nw + l_ne) - (l_sw + l_se)), (l_nw + l_sw) - (l_ne + l_se));
+  float reduce = max((l_nw + l_ne + l_sw + l_se) * 0.25 * kReduceMul, kReduceMin);
+  float scale = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
+  dir = clamp(dir * scale, vec2(-kSpanMax), vec2(kSpanMax)) * u_texel;
+  vec3 a = 0.5 * (textureLod(u_source, uv + dir * (1.0 / 3.0 - 0.5), 0.0).rgb +
+                  textureLod(u_source, uv + dir * (2.0 / 3.0 - 0.5), 0.0).rgb);
+  vec3 b = 0.5 * a + 0.25 * (textureLod(u_source, uv - 0.5 * dir, 0.0).rgb +
+                             textureLod(u_source, uv + 0.5 * dir, 0.0).rgb);
+  float l_b = luma(b);
+  o_color = vec4((l_b < l_min || l_b > l_max) ? a : b, 1.0);
+}
+)";
+
 constexpr const char* kOverlayVertex = R"(
 layout(location = 0) in vec2 a_position_px;
 layout(location = 1) in vec2 a_uv;
@@ -383,6 +427,11 @@ Programs make_programs(const Api& gl) {
   p.downsample.source = gl.GetUniformLocation(p.downsample.id, "u_source");
   p.downsample.factor = gl.GetUniformLocation(p.downsample.id, "u_factor");
 
+  p.fxaa.id = link(gl, "fxaa",
+                   {{GL_VERTEX_SHADER, {kFullscreenVertex}}, {GL_FRAGMENT_SHADER, {kFxaaFragment}}});
+  p.fxaa.source = gl.GetUniformLocation(p.fxaa.id, "u_source");
+  p.fxaa.texel = gl.GetUniformLocation(p.fxaa.id, "u_texel");
+
   p.overlay.id =
       link(gl, "overlay",
            {{GL_VERTEX_SHADER, {kOverlayVertex}}, {GL_FRAGMENT_SHADER, {kOverlayFragment}}});
@@ -395,7 +444,7 @@ Programs make_programs(const Api& gl) {
 
 void delete_programs(const Api& gl, const Programs& p) {
   for (const GLuint id : {p.mesh.id, p.ground.id, p.depth.id, p.line.id, p.background.id,
-                          p.downsample.id, p.overlay.id}) {
+                          p.downsample.id, p.fxaa.id, p.overlay.id}) {
     gl.DeleteProgram(id);
   }
 }

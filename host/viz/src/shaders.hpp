@@ -77,6 +77,12 @@ struct DownsampleProgram {
   GLint factor;
 };
 
+struct FxaaProgram {
+  GLuint id;
+  GLint source;
+  GLint texel;
+};
+
 struct OverlayProgram {  // screen-space quads: text glyphs (atlas coverage) or solid panels
   GLuint id;
   GLint viewport_px;
@@ -92,6 +98,7 @@ struct Programs {
   LineProgram line;
   BackgroundProgram background;
   DownsampleProgram downsample;
+  FxaaProgram fxaa;
   OverlayProgram overlay;
 };
 

@@ -5,22 +5,12 @@
 #include "haptos/runtime/servo.hpp"
 #include "haptos/runtime/tool.hpp"
 #include "haptos/viz/tool_scene.hpp"
-#if HAPTOS_VIZ_TOOL_TORUS
 #include "haptos/tools/torus/torus_tool.hpp"
-#endif
-#if HAPTOS_VIZ_TOOL_SHIFT
 #include "haptos/tools/shift/shift_tool.hpp"
-#endif
-#if HAPTOS_VIZ_TOOL_DUMBBELL
 #include "haptos/tools/dumbbell/dumbbell_tool.hpp"
-#endif
-#if HAPTOS_VIZ_TOOL_COUPLING
 #include "haptos/tools/coupling/coupling_tool.hpp"
-#endif
-#if HAPTOS_VIZ_TOOL_PHANTOM
 #include "haptos/tools/phantom/contact_tool.hpp"
 #include "haptos/tools/phantom/guidance_tool.hpp"
-#endif
 
 namespace haptos::viz {
 namespace {
@@ -42,22 +32,12 @@ std::int32_t ToolParams::value(std::uint16_t tool_id, std::uint16_t param_id,
 
 ToolParams tool_param_defaults() {
   ToolParams params;
-#if HAPTOS_VIZ_TOOL_TORUS
   add_table(params, tools::torus::kTorusToolId, tools::torus::kTorusOwnParams);
-#endif
-#if HAPTOS_VIZ_TOOL_SHIFT
   add_table(params, tools::shift::kShiftToolId, tools::shift::kShiftToolParams);
-#endif
-#if HAPTOS_VIZ_TOOL_DUMBBELL
   add_table(params, tools::dumbbell::kDumbbellToolId, tools::dumbbell::kDumbbellToolParams);
-#endif
-#if HAPTOS_VIZ_TOOL_COUPLING
   add_table(params, tools::kCouplingToolId, tools::kCouplingToolParams);
-#endif
-#if HAPTOS_VIZ_TOOL_PHANTOM
   add_table(params, tools::phantom::kPhantomContactToolId, tools::phantom::kContactToolParams);
   add_table(params, tools::phantom::kPhantomGuidanceToolId, tools::phantom::kGuidanceToolParams);
-#endif
   return params;
 }
 

@@ -25,23 +25,14 @@ target_compile_definitions(viz_unit_tests PRIVATE
   HAPTOS_VIZ_EXE="$<TARGET_FILE:haptos-viz>")
 add_dependencies(viz_unit_tests haptos-viz)
 
-# The tools' scene builders, once every tool they draw has its library (host/viz/CMakeLists.txt).
-set(_viz_tool_deps haptos_tool_torus haptos_tool_shift haptos_twin_shift haptos_tool_dumbbell
-    haptos_tool_coupling haptos_tool_phantom)
-set(_viz_tools_present 1)
-foreach(dep ${_viz_tool_deps})
-  if(NOT TARGET ${dep})
-    set(_viz_tools_present 0)
-  endif()
-endforeach()
-if(_viz_tools_present)
-  haptos_test(viz_tool_scene_tests
-    SOURCES tool_scene_test.cpp
-    DEPS haptos_viz_telemetry ${_viz_tool_deps}
-    LABELS unit)
-  target_compile_definitions(viz_tool_scene_tests PRIVATE
-    HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
-endif()
+# The tools' scene builders (host/viz/src/*_scene.cpp).
+haptos_test(viz_tool_scene_tests
+  SOURCES tool_scene_test.cpp
+  DEPS haptos_viz_telemetry
+  LABELS unit)
+target_include_directories(viz_tool_scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/host/viz/src)
+target_compile_definitions(viz_tool_scene_tests PRIVATE
+  HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
 
 # haptos-viz on recordings, end to end as a script (viz_cli_test.sh): outputs, errors, exit codes.
 # Labelled snapshot, not unit: it renders with llvmpipe, which only the host preset runs (above).

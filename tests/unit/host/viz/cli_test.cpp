@@ -73,6 +73,14 @@ TEST(CliParse, MultisamplingReplacesSupersampling) {
   EXPECT_EQ(r.options.view.multisample, 4);
 }
 
+TEST(CliParse, FxaaReplacesSupersampling) {
+  const ParseResult r = parse({"--urdf", kUrdf, "--out", out_path(), "--fxaa"});
+  ASSERT_EQ(r.action, ParseResult::Action::kRun) << r.message;
+  EXPECT_EQ(r.options.view.supersample, 1);
+  EXPECT_EQ(r.options.view.multisample, 0);
+  EXPECT_TRUE(r.options.view.fxaa);
+}
+
 TEST(CliParse, NegativeJointValues) {
   const ParseResult r = parse({"--urdf", kUrdf, "--q", "-0.5,-1,2,0", "--out", out_path()});
   ASSERT_EQ(r.action, ParseResult::Action::kRun) << r.message;
@@ -109,6 +117,9 @@ TEST(CliParse, BadFlagsAreNamed) {
       {{"--urdf", kUrdf, "--out", out, "--supersample", "2", "--msaa", "4"},
        "--msaa and --supersample exclude"},
       {{"--urdf", kUrdf, "--out", out, "--msaa", "1"}, "--msaa: 1 is not 2 or more"},
+      {{"--urdf", kUrdf, "--out", out, "--fxaa", "--msaa", "4"}, "--fxaa and --msaa exclude"},
+      {{"--urdf", kUrdf, "--out", out, "--fxaa", "--supersample", "2"},
+       "--fxaa and --supersample exclude"},
   };
   for (const auto& [args, expected] : cases) {
     const ParseResult r = parse(args);

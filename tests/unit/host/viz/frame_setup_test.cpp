@@ -48,6 +48,18 @@ TEST(FrameSetup, ShadowMapSeesTheWholeScene) {
   EXPECT_LT(near, far);
 }
 
+// One shadow texel per drawn pixel or so: a 2 × 2 supersampled 640 × 480 frame (drawn 1280 × 960)
+// keeps the 1024² map the goldens were made with; a plain 640 × 480 one gets 512².
+TEST(FrameSetup, ShadowMapFollowsTheDrawnPictureUpToTheRequestedSide) {
+  EXPECT_EQ(shadow_map_side_px(1024, 1280, 960), 1024);
+  EXPECT_EQ(shadow_map_side_px(1024, 640, 480), 512);
+  EXPECT_EQ(shadow_map_side_px(1024, 1280, 720), 1024);
+  EXPECT_EQ(shadow_map_side_px(1024, 2560, 1440), 1024);  // never above the request
+  EXPECT_EQ(shadow_map_side_px(2048, 2560, 1440), 2048);
+  EXPECT_EQ(shadow_map_side_px(1024, 160, 120), kMinShadowMap_px);  // never below the floor
+  EXPECT_EQ(shadow_map_side_px(128, 640, 480), 128);                // a smaller request holds
+}
+
 TEST(FrameSetup, NoShadowWithoutACasterOrAScene) {
   std::vector<DirectionalLight> lights = studio_lights();
   EXPECT_FALSE(plan_shadow(lights, Bounds{}, 1024).on);

@@ -14,8 +14,10 @@
 #include "haptos/tools/torus/torus_tool.hpp"
 #include "haptos/twins/shift/pattern_twin.hpp"
 #include "haptos/viz/telemetry_names.hpp"
+#include "haptos/viz/text.hpp"
 #include "haptos/viz/telemetry_scene.hpp"
 #include "haptos/viz/tool_scene.hpp"
+#include "overlay.hpp"
 
 namespace haptos::viz {
 namespace {
@@ -208,6 +210,34 @@ TEST(Trail, WindowThinnedRunStart) {
   set_trail(c, frames, 0);
   EXPECT_TRUE(c.trail.empty());
   EXPECT_FALSE(c.run_start.has_value());
+}
+
+// Every tool's overlay fits a 640 × 480 picture (the dumbbell's line once ran off its right edge):
+// every word at −19.999 in its unit (mm, N, rad/s, ° after scaling: two integer digits and a sign,
+// wider than the goldens' states) still leaves the panel, laid out in DejaVu Sans at the
+// overlay's size, inside the picture with its margin on both sides.
+TEST(ToolOverlay, FitsA640PixelPictureForEveryTool) {
+  constexpr std::int32_t kWide = -19'999;
+  const TelemetrySceneModel puma{load_urdf(kModels / "puma560.urdf"), {}};
+  const TelemetrySceneModel ur5e{load_urdf(kModels / "ur5e.urdf"), {}};
+  const TelemetrySceneModel phantom{load_urdf(kModels / "phantom10a.urdf"), {}};
+  GlyphAtlas atlas(kDejaVuSansPath);
+  const FrameView view;
+  for (std::uint16_t tool = 4; tool <= 10; ++tool) {
+    const TelemetrySceneModel& model = tool == tools::kCouplingToolId ? ur5e
+                                       : tool >= 8                    ? phantom
+                                                                      : puma;
+    wire::TelemetryFrame f = frame_on(tool, model.robot.actuated.size());
+    f.tool_state.fill(kWide);
+    f.tool_state[tools::shift::kShiftStateGear] = 3;  // a gear, where the shift line is longest
+    const Scene s = scene_of(model, f);
+    const Label& overlay = s.labels.back();
+    ASSERT_EQ(overlay.anchor, LabelAnchor::kScreen) << tool;
+    const TextLayout layout = atlas.layout(overlay.text, overlay.size_px);
+    const double right_px = overlay.p_screen_px.x() + layout.width_px +
+                            std::round(kLabelPaddingPerEm * overlay.size_px);
+    EXPECT_LE(right_px, view.width_px - overlay.p_screen_px.x()) << tool << ": " << overlay.text;
+  }
 }
 
 }  // namespace

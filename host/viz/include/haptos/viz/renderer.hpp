@@ -13,18 +13,23 @@
 
 namespace haptos::viz {
 
-// Anti-aliasing comes in one of two kinds.
+// Anti-aliasing comes in one of three kinds.
 //  Supersampling draws the scene at `supersample` times the output size in each direction and
 //  box-filters it down in linear light: edges, thin lines and shading are all averaged over
 //  supersample² samples. The quality for pictures and snapshots; it multiplies the shading work
 //  by supersample², which a software rasteriser feels (2 is the default).
 //  Multisampling (`multisample` samples a pixel) resolves only where triangles cut a pixel and
-//  shades each pixel once: smooth outlines for little more than the cost of none, for live views.
+//  shades each pixel once: smooth outlines for about half the frame rate of none on llvmpipe.
+//  FXAA (`fxaa`) draws the picture once at the output size and blends along the edges a luma
+//  filter finds (one post pass): about 1.5× the CPU of a frame without anti-aliasing against
+//  1.9× for multisampling on llvmpipe (measured), the choice for live views and videos; edges a
+//  little softer and less exact than 4× multisampling.
 struct RendererOptions {
   int supersample = 2;       // 1..kMaxSupersample; 1 is off
   int multisample = 0;       // 0 (off) or 2..the driver's GL_MAX_SAMPLES (4 on llvmpipe); only with
                              // supersample = 1
-  int shadow_map_px = 1024;  // one texel covers 2 mm over a 2 m scene
+  bool fxaa = false;         // only with supersample = 1 and multisample = 0
+  int shadow_map_px = 1024;  // at most; about the drawn picture's side (shadow_map_side_px)
   std::filesystem::path font_path = kDejaVuSansPath;
 };
 
