@@ -172,7 +172,10 @@ void Ur5eBoard::fill(wire::SensorFrame& out) const noexcept {
   out.sim_step = config_.lockstep ? out.seq : 0U;
   out.n_joints = static_cast<std::uint8_t>(kUr5eJoints);
   out.valid = wire::kSensorValidPosition | wire::kSensorValidVelocity;
-  out.ft_status = wire::FtStatus::kAbsent;
+  // The OptoForce's reading at this package (kAbsent without one, and while it takes its offset).
+  out.ft_status = opto_.open ? ft_.ft_status : wire::FtStatus::kAbsent;
+  out.force_sensor_mN = ft_.force_sensor_mN;
+  out.torque_sensor_uNm = ft_.torque_sensor_uNm;
   const std::int64_t dt_ns = std::int64_t{k} * period_ns_;
   for (std::size_t j = 0; j < kUr5eJoints; ++j) {
     // Zero-order hold of q̇ over the sub-cycle (rad/s · ns / 10^9 = rad).
@@ -222,6 +225,7 @@ IoResult Ur5eBoard::read(wire::SensorFrame& out) noexcept {
     if (r != IoResult::kOk) {
       return r;
     }
+    opto_link_poll(opto_, q_urad_, ft_);
   } else if (!config_.lockstep) {
     sleep_until(arrival_ns_ + std::uint64_t{subcycle_} * period_ns_);
   }
@@ -284,6 +288,7 @@ void Ur5eBoard::close() noexcept {
     }
     rtde_close(client_);
   }
+  opto_link_close(opto_);
   opened_ = false;
 }
 

@@ -91,9 +91,13 @@ bool parse_ur5e_spec(const char* spec, Ur5eBoardConfig& out,
     } else if (key_n == 7 && std::strncmp(key, "deadman", key_n) == 0) {
       ok = parse_uint(value, value_n, kMaxDeadmanBit, v);
       out.deadman_input = v;
+    } else if (key_n == 4 && std::strncmp(key, "opto", key_n) == 0) {
+      ok = parse_uint(value, value_n, kMaxPort, v) && v != 0U;
+      out.opto_port = static_cast<std::uint16_t>(v);
     } else {
       std::snprintf(error.data(), error.size(),
-                    "ur5e@: unknown option '%.*s' (known: upload=PORT, base=0..40, deadman=0..63)",
+                    "ur5e@: unknown option '%.*s' (known: upload=PORT, base=0..40, deadman=0..63, "
+                    "opto=PORT)",
                     static_cast<int>(n), key);
       return false;
     }
@@ -243,6 +247,11 @@ IoResult Ur5eBoard::setup() noexcept {
     return IoResult::kError;
   }
 
+  // The OptoForce first, so that its frames accompany the first data package.
+  if (config_.opto_port != 0U &&
+      !opto_link_open(opto_, config_.ipv4, config_.opto_port, error_.data(), error_.size())) {
+    return IoResult::kError;
+  }
   if (rtde_request(client_, encode_start(client_.tx), PackageType::kStart, kSetupReplyTimeout_ms,
                    reply) != ClientResult::kOk) {
     return fail("ur5e board: start");

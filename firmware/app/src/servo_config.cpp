@@ -198,6 +198,15 @@ void ur5e_geometry(runtime::ServoModel& m) {
       singularity_limit(kElbowSoft_rad, kElbowHard_rad, kElbowGain_Nm_per_rad);
   set_box(m.limits, kUr5eWorkspaceMax_m, kUr5eWorkspaceMax_m, -kUr5eWorkspaceMax_m,
           kUr5eWorkspaceMax_m);
+  // The OptoForce HEX-E on the handle (seed 002 Table 5.1, boards/ft OptoSensitivity): its
+  // nominal capacity per axis; the driver reports a channel at it as kSaturated (issue 8:
+  // "OptoForce overload").
+  static constexpr safety::QForceN kOptoForceMax_N = safety::QForceN::from_double(200.0);
+  static constexpr safety::QMomentNm kOptoTorqueXYMax_Nm = safety::QMomentNm::from_double(10.0);
+  static constexpr safety::QMomentNm kOptoTorqueZMax_Nm = safety::QMomentNm::from_double(6.5);
+  l.ft_checked = true;
+  l.ft_force_max_N = {{kOptoForceMax_N, kOptoForceMax_N, kOptoForceMax_N}};
+  l.ft_torque_max_Nm = {{kOptoTorqueXYMax_Nm, kOptoTorqueXYMax_Nm, kOptoTorqueZMax_Nm}};
 }
 
 // The PHANToM 1.0A's own limits (tools/phantom/contact_tool.hpp: 6 N, devices.md §1.3). A tip
@@ -224,7 +233,7 @@ void phantom_limits(runtime::ServoModel& m) {
 const runtime::ToolTable& tool_table() noexcept { return kToolTable; }
 
 bool build_servo_model(const AppOptions& options, runtime::ServoModel& model) noexcept {
-  if (options.rate_Hz < kRateMin_Hz || options.rate_Hz > kRateMax_Hz ||
+  if (options.rate_Hz < rate_min_Hz(options.robot) || options.rate_Hz > kRateMax_Hz ||
       options.telemetry_decimation == 0U ||
       runtime::find_tool(kToolTable, options.tool_id) == kToolTable.count) {
     return false;

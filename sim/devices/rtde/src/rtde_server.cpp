@@ -223,6 +223,9 @@ void RtdeServer::step() {
   if (hook_) {
     hook_(controller_);
   }
+  if (scenario_hook_ && !scenario_hook_(controller_)) {
+    return;
+  }
   for (auto& s : sessions_) {
     if (!s->closed && s->started && s->has_output &&
         (controller_.steps - s->started_step) % s->decimation == 0U) {

@@ -22,18 +22,6 @@ plant::JointVector gravity_Nm(Ur5eController& c) {
   return g;
 }
 
-void protective_stop(Ur5eController& c, const std::string& why) {
-  if (c.safety_mode == ur::SafetyMode::kProtectiveStop) {
-    return;
-  }
-  c.safety_mode = ur::SafetyMode::kProtectiveStop;
-  c.runtime_state = ur::RuntimeState::kStopped;
-  c.watchdog_armed = false;
-  c.q_hold = c.state.q_rad;
-  ++c.protective_stops;
-  c.stop_reason = why;
-}
-
 // The shipped program's body for one cycle (haptos_torque.script): the torque it commands, or
 // false when it holds position.
 bool run_program(Ur5eController& c, std::array<double, kJoints>& tau_Nm) {
@@ -50,6 +38,18 @@ bool run_program(Ur5eController& c, std::array<double, kJoints>& tau_Nm) {
 
 }  // namespace
 
+void protective_stop(Ur5eController& c, const std::string& why) {
+  if (c.safety_mode == ur::SafetyMode::kProtectiveStop) {
+    return;
+  }
+  c.safety_mode = ur::SafetyMode::kProtectiveStop;
+  c.runtime_state = ur::RuntimeState::kStopped;
+  c.watchdog_armed = false;
+  c.q_hold = c.state.q_rad;
+  ++c.protective_stops;
+  c.stop_reason = why;
+}
+
 Ur5eController make_controller(const std::filesystem::path& models_dir,
                                const ControllerOptions& options) {
   if (options.register_base + kJoints > kRegisters) {
@@ -59,6 +59,9 @@ Ur5eController make_controller(const std::filesystem::path& models_dir,
   plant::PlantModel loaded = plant::load_plant(models_dir / "ur5e.drive.toml");
   plant::PlantOptions plant_options = loaded.options;
   plant_options.friction = options.friction;
+  // One integrator substep per plant_step() beyond the 10 kHz minimum: a 2 ms cycle still takes
+  // 20, and the hand's 0.1 ms slices take one each.
+  plant_options.substeps = 1;
   Ur5eController c;
   c.plant = plant::make_plant_model(loaded.robot, plant_options);
   c.options = options;
@@ -150,7 +153,16 @@ void controller_step(Ur5eController& c) {
     c.tau_applied_Nm[j] = in.tau_motor_Nm[i];
     c.tau_gravity_Nm[j] = g[i];
   }
-  static_cast<void>(plant::plant_step(c.plant, c.state, in, kControlPeriod_s));
+  in.F_ext = c.F_hand_base;
+  in.wrench_frame = plant::WrenchFrame::kBase;
+  if (c.hand) {
+    for (int k = 0; k < kHandSubsteps; ++k) {
+      in.F_ext = c.hand(c.state);
+      static_cast<void>(plant::plant_step(c.plant, c.state, in, kControlPeriod_s / kHandSubsteps));
+    }
+  } else {
+    static_cast<void>(plant::plant_step(c.plant, c.state, in, kControlPeriod_s));
+  }
   ++c.steps;
   for (std::size_t j = 0; j < kJoints; ++j) {
     const double limit = c.plant.robot.joints[j].qd_max;

@@ -5,6 +5,9 @@
 // runtime_state.
 // Prints "haptos-ursim: listening on 127.0.0.1:PORT" once it accepts clients, a summary line at
 // the end; bad flags are one line on stderr and exit status 2.
+//   haptos-ursim --scenario FILE.toml --fw PATH [--out DIR] [--quiet]
+// runs a lockstep HIL scenario (sim/scenarios/ur5e/README.md): exit 0 when every check passed,
+// 1 when one failed, 2 for a bad scenario or bad flags.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "haptos/devices/rtde/rtde_server.hpp"
+#include "haptos/devices/rtde/ur_scenario_run.hpp"
 
 namespace {
 
@@ -92,6 +96,9 @@ int main(int argc, char** argv) {
   std::string gravity = "on";
   std::string out_path;
   bool deadman_released = false;
+  std::string scenario_path;
+  std::string fw_path;
+  bool quiet = false;
   app.add_option("--port", server.port, "RTDE port (default 30004; 0: any free port)");
   app.add_option("--primary-port", server.primary_port,
                  "also accept a URScript program here (30001/30002); the program then waits for it");
@@ -105,9 +112,16 @@ int main(int argc, char** argv) {
                  "on: direct_torque adds g(q) as the real controller does; off: it does not")
       ->check(CLI::IsMember({"on", "off"}));
   app.add_flag("--deadman-released", deadman_released, "standard digital input 0 low");
-  app.add_option("--out", out_path, "CSV of the plant, one row per 2 ms cycle");
+  app.add_option("--out", out_path,
+                 "CSV of the plant, one row per 2 ms cycle (with --scenario: the output folder)");
+  app.add_option("--scenario", scenario_path, "run this lockstep HIL scenario (TOML) and check it");
+  app.add_option("--fw", fw_path, "the haptos-fw executable a scenario runs");
+  app.add_flag("--quiet", quiet, "with --scenario: print failed checks and the verdict only");
   try {
     app.parse(argc, argv);
+    if (!scenario_path.empty() && fw_path.empty()) {
+      throw CLI::ValidationError("--scenario needs --fw PATH (the haptos-fw to run)");
+    }
     if (!q0_text.empty()) {
       const std::vector<double> q0 = parse_list("--q0", q0_text, rt::kJoints);
       std::copy(q0.begin(), q0.end(), controller.q0_rad.begin());
@@ -125,6 +139,22 @@ int main(int argc, char** argv) {
   } catch (const CLI::Error& e) {
     std::cerr << "haptos-ursim: " << e.what() << '\n';
     return 2;
+  }
+  if (!scenario_path.empty()) {
+    rt::UrScenario scenario;
+    try {
+      scenario = rt::load_ur_scenario(scenario_path);
+    } catch (const rt::UrScenarioError& e) {
+      std::cerr << "haptos-ursim: " << e.what() << '\n';
+      return 2;
+    }
+    try {
+      const std::string dir = out_path.empty() ? "out/" + scenario.name : out_path;
+      return rt::run_ur_scenario(scenario, {fw_path, models_dir, dir, quiet});
+    } catch (const std::exception& e) {
+      std::cerr << "haptos-ursim: " << scenario_path << ": " << e.what() << '\n';
+      return 1;
+    }
   }
   controller.gravity_by_controller = gravity == "on";
   controller.deadman_held = !deadman_released;

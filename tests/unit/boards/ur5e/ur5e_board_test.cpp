@@ -223,7 +223,7 @@ TEST(Ur5eSpec, ParsesHostPortAndOptions) {
   EXPECT_EQ(c.deadman_input, 3U);
   EXPECT_FALSE(ur::parse_ur5e_spec("127.0.0.1,turbo=1", c, e));
   EXPECT_STREQ(e.data(),
-               "ur5e@: unknown option 'turbo=1' (known: upload=PORT, base=0..40, deadman=0..63)");
+               "ur5e@: unknown option 'turbo=1' (known: upload=PORT, base=0..40, deadman=0..63, opto=PORT)");
   EXPECT_FALSE(ur::parse_ur5e_spec("127.0.0.1,base=41", c, e));
   EXPECT_STREQ(e.data(), "ur5e@: bad value in 'base=41'");
   EXPECT_FALSE(ur::parse_ur5e_spec("1.2.3:5", c, e));

@@ -24,9 +24,15 @@ struct AppOptions {
 // The servo rates the firmware runs (the brief's --rate range): the limits below scale with them.
 inline constexpr std::uint32_t kRateMin_Hz = 1000;
 inline constexpr std::uint32_t kRateMax_Hz = 4000;
+// The UR5e's controller sends one RTDE package every 2 ms and owns the clock (issue 8): its servo
+// model also runs at that 500 Hz, one cycle per package.
+inline constexpr std::uint32_t kUr5eRateMin_Hz = 500;
+[[nodiscard]] constexpr std::uint32_t rate_min_Hz(RobotId robot) noexcept {
+  return robot == RobotId::kUr5e ? kUr5eRateMin_Hz : kRateMin_Hz;
+}
 
 // Fills `model` (pointing at static tables: tools, robot model, limits for that robot and rate).
-// False, leaving `model` unspecified, for a rate outside [kRateMin_Hz, kRateMax_Hz], a telemetry
+// False, leaving `model` unspecified, for a rate outside [rate_min_Hz(robot), kRateMax_Hz], a telemetry
 // decimation of 0, or a tool id the table does not have.
 [[nodiscard]] bool build_servo_model(const AppOptions& options, runtime::ServoModel& model) noexcept;
 

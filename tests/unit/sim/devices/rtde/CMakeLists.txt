@@ -43,5 +43,16 @@ if(TARGET haptos-ursim)
     --controller-version 5.23)
   _ursim_cli_test(bad_gravity 2 "haptos-ursim: --controller-gravity" --controller-gravity maybe)
   _ursim_cli_test(unknown_flag 2 "haptos-ursim: .*--turbo" --turbo)
+  _ursim_cli_test(scenario_needs_fw 2 "haptos-ursim: --scenario needs --fw PATH" --scenario x.toml)
+  _ursim_cli_test(unreadable_scenario 2 "haptos-ursim: /nonexistent/s.toml: cannot read"
+    --scenario /nonexistent/s.toml --fw /bin/true)
   _ursim_cli_test(missing_models 1 "haptos-ursim: .*ur5e.drive.toml" --models-dir /nonexistent --duration 0.01)
 endif()
+
+# The UR5e scenario format of haptos-ursim --scenario (sim/scenarios/ur5e/README.md).
+haptos_test(sim_ur_scenario_test
+  SOURCES ur_scenario_test.cpp
+  DEPS haptos_sim_ur_scenario
+  LABELS unit)
+target_compile_definitions(sim_ur_scenario_test PRIVATE
+  HAPTOS_UR_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/sim/scenarios/ur5e")

@@ -13,8 +13,9 @@
 namespace haptos::boards::linux_platform {
 
 inline constexpr std::uint32_t kDefaultRate_Hz = 1000;
-// The CLI accepts 1..4000 Hz (brief item 5); the servo model then accepts its own range
-// (app::kRateMin_Hz..kRateMax_Hz) and a rate outside it is a usage error too.
+// The CLI accepts 1..4000 Hz (brief item 5); the servo model then accepts its own range for the
+// robot (app::rate_min_Hz(robot)..kRateMax_Hz: 500 Hz up for the UR5e, 1000 Hz up otherwise) and a
+// rate outside it is a usage error too.
 inline constexpr std::uint32_t kMinRate_Hz = 1;
 inline constexpr std::uint32_t kMaxRate_Hz = 4000;
 inline constexpr std::uint32_t kDefaultTelemetryDecimation = 10;

@@ -21,6 +21,7 @@
 
 #include "haptos/boards/board.hpp"
 #include "haptos/boards/ur5e/rtde_client.hpp"
+#include "haptos/boards/ur5e/opto_link.hpp"
 #include "haptos/boards/ur5e/rtde_codec.hpp"
 
 namespace haptos::boards::ur5e {
@@ -70,9 +71,10 @@ struct Ur5eBoardConfig {
   std::uint32_t register_base = kDefaultRegisterBase;
   std::uint16_t upload_port = 0;      // 30001/30002: send the URScript program there; 0: do not
   std::uint32_t deadman_input = 0;    // actual_digital_input_bits bit of the handle's dead-man
+  std::uint16_t opto_port = 0;        // the OptoForce DAQ's UDP port on HOST (opto_link.hpp); 0: none
 };
 
-// Parses "HOST[:PORT][,upload=PORT][,base=N][,deadman=BIT]" (the part after "ur5e@").
+// Parses "HOST[:PORT][,upload=PORT][,base=N][,deadman=BIT][,opto=PORT]" (after "ur5e@").
 // false with a one-line error otherwise.
 [[nodiscard]] bool parse_ur5e_spec(const char* spec, Ur5eBoardConfig& out,
                                    std::array<char, kClientError_B>& error) noexcept;
@@ -102,6 +104,7 @@ class Ur5eBoard final : public Board {
   [[nodiscard]] const char* last_error() const noexcept override { return error_.data(); }
 
   [[nodiscard]] const Ur5eBoardStats& stats() const noexcept { return stats_; }
+  [[nodiscard]] const OptoLinkStats& opto_stats() const noexcept { return opto_.stats; }
   // The last package's TCP pose: x, y, z in µm, rotation vector in µrad (base frame).
   [[nodiscard]] const std::array<std::int32_t, kUr5eJoints>& tcp_pose() const noexcept {
     return tcp_pose_;
@@ -144,6 +147,9 @@ class Ur5eBoard final : public Board {
   std::array<std::int64_t, kUr5eJoints> tau_sum_uNm_{};
   bool enable_ = false;
   std::int32_t counter_ = 0;
+  // The OptoForce on the flange (config_.opto_port != 0): its reading at the last package.
+  OptoLink opto_{};
+  wire::SensorFrame ft_{};
 };
 
 }  // namespace haptos::boards::ur5e

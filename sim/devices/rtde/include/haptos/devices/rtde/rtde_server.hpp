@@ -53,6 +53,11 @@ struct ServerStats {
 
 // Called after every controller step (logging, tests); the controller is consistent then.
 using StepHook = std::function<void(const Ur5eController&)>;
+// Called after every controller step, before the data packages go out, with the controller to
+// change (the scenario runner: the hand's wrench for the next cycle, the dead-man input, faults).
+// Returns false to withhold this cycle's data packages (a lost package: the clients see a gap in
+// `timestamp`; in lockstep the next step follows at once, no input being due).
+using ScenarioHook = std::function<bool(Ur5eController&)>;
 
 class RtdeServer {
  public:
@@ -67,6 +72,7 @@ class RtdeServer {
   // Serves until `stop` is set or the duration is reached (the calling thread does all I/O).
   void run(const std::atomic<bool>& stop);
   void set_step_hook(StepHook hook) { hook_ = std::move(hook); }
+  void set_scenario_hook(ScenarioHook hook) { scenario_hook_ = std::move(hook); }
 
   [[nodiscard]] const Ur5eController& controller() const noexcept { return controller_; }
   [[nodiscard]] const ServerStats& stats() const noexcept { return stats_; }
@@ -99,6 +105,7 @@ class RtdeServer {
   ur::PackageBuffer tx_{};
   ServerStats stats_{};
   StepHook hook_;
+  ScenarioHook scenario_hook_;
   std::uint64_t next_session_id_ = 1;
   bool driven_ = false;  // lockstep: a client has driven the clock
 };

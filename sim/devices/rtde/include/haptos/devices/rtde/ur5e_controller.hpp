@@ -17,6 +17,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 
 #include "haptos/boards/ur5e/rtde_types.hpp"
@@ -39,6 +40,10 @@ inline constexpr double kWatchdogMin_Hz = 50.0;        // the shipped program's 
 inline constexpr double kHoldBandwidth_Hz = 10.0;
 // The deadman switch of the handle is wired to standard digital input 0 (boards/ur5e README).
 inline constexpr std::uint32_t kDeadmanInputBit = 0;
+// A hand on the handle (Ur5eController::hand) is evaluated this often per 2 ms cycle: at the
+// plant's 10 kHz, as a hand acts continuously (its damper on the UR5e's light wrist, 2.6e-4 kg·m²
+// about the last axis, would be an explicit 2 ms damper otherwise).
+inline constexpr int kHandSubsteps = 20;
 
 struct ControllerOptions {
   ur::ControllerVersion version{5, 23, 0, 0};
@@ -73,6 +78,12 @@ struct Ur5eController {
   std::array<double, kJoints> tau_applied_Nm{};  // what the motors were told
   std::array<double, kJoints> tau_gravity_Nm{};  // g(q) at the state the step started from
   plant::JointVector q_hold;
+  // The operator's wrench on the handle (base axes, about the tool point), held over the next
+  // cycle (haptos-ursim --scenario sets it every cycle from sim/operator's hand).
+  model::Vector6 F_hand_base = model::Vector6::Zero();
+  // When set, the hand's wrench at the plant's state (same frame as F_hand_base), re-evaluated
+  // every 1/kHandSubsteps of the cycle instead of holding F_hand_base.
+  std::function<model::Vector6(const plant::PlantState&)> hand;
   std::uint64_t protective_stops = 0;
   std::string stop_reason;  // why the last protective stop happened (one line)
 };
@@ -84,6 +95,10 @@ struct Ur5eController {
 
 // One 2 ms control cycle: the program, the protections, the plant.
 void controller_step(Ur5eController& c);
+
+// A protective stop (the program stops, position control holds the arm where it is); `why` is
+// the one line the summary gives. A second stop while stopped changes nothing.
+void protective_stop(Ur5eController& c, const std::string& why);
 
 // The program was handed to the controller (primary/secondary upload): it starts playing.
 void start_program(Ur5eController& c);
