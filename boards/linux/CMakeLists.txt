@@ -11,7 +11,7 @@ if(HAPTOS_PLATFORM STREQUAL "host")
   haptos_host_library(haptos_fw_process
     SOURCES src/fw_options.cpp src/fw_config.cpp src/fw_process.cpp
     DEPS haptos_linux_platform haptos_app haptos_servo_config haptos_sim_link haptos_trc
-         haptos_ur5e CLI11::CLI11 tomlplusplus::tomlplusplus)
+         haptos_ur5e haptos_phantom_sim CLI11::CLI11 tomlplusplus::tomlplusplus)
   target_include_directories(haptos_fw_process PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   haptos_executable(haptos-fw SOURCES src/fw_main.cpp DEPS haptos_fw_process)
   # GCC 12 reports a potential null dereference inside CLI11's inlined string splitting (a false

@@ -12,20 +12,27 @@ haptos_host_library(haptos_simboard_checks
     src/checks_torus.cpp
     src/checks_dumbbell.cpp
     src/checks_shift.cpp
-  DEPS haptos_sim_scenario haptos_tools haptos_safety
+    src/checks_phantom.cpp
+    src/checks_phantom_contact.cpp
+    src/checks_phantom_guidance.cpp
+  DEPS haptos_sim_scenario haptos_tools haptos_safety haptos_tool_phantom haptos_twin_phantom
        haptos_tool_torus haptos_twin_torus
        haptos_twin_dumbbell
        haptos_twin_shift)
 target_include_directories(haptos_simboard_checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(haptos_simboard_checks PRIVATE
+  HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
 
 haptos_host_library(haptos_simboard_core
   SOURCES
     src/bench_report.cpp
+    src/board_rig_phantom.cpp
+    src/board_rig_trc.cpp
     src/firmware_process.cpp
     src/operator_setup.cpp
     src/run.cpp
   DEPS haptos_simboard_checks haptos_sim_plant haptos_sim_operator haptos_sim_ati haptos_sim_trc
-       haptos_sim_link haptos_recording haptos_servo_config)
+       haptos_sim_phantom haptos_phantom_sim haptos_sim_link haptos_recording haptos_servo_config)
 
 haptos_executable(haptos-simboard
   SOURCES src/main.cpp

@@ -23,15 +23,17 @@ constexpr std::array<RobotName, 3> kRobots = {{
 constexpr std::string_view kSimPrefix = "sim@";
 constexpr std::string_view kTrcPrefix = "trc:";
 constexpr std::string_view kUr5ePrefix = "ur5e@";
+constexpr std::string_view kPhantomPrefix = "phantom:";
 
 void check_board_spec(const std::string& board) {
   const std::string_view spec = board;
   if (spec.substr(0, kSimPrefix.size()) != kSimPrefix &&
       spec.substr(0, kTrcPrefix.size()) != kTrcPrefix &&
-      spec.substr(0, kUr5ePrefix.size()) != kUr5ePrefix) {
+      spec.substr(0, kUr5ePrefix.size()) != kUr5ePrefix &&
+      spec.substr(0, kPhantomPrefix.size()) != kPhantomPrefix) {
     throw UsageError(
         "--board: expected sim@HOST:PORT or trc:sim@HOST:PORT, trc:port@BASE, "
-        "trc:mem@BASE, ur5e@HOST[:PORT], got '" +
+        "trc:mem@BASE, ur5e@HOST[:PORT], phantom:sim@HOST:PORT, got '" +
         board + "'");
   }
 }
@@ -124,9 +126,10 @@ std::optional<FwOptions> parse_fw_options(int argc, char** argv) {
   if (!tool_id_by_name(o.tool)) {
     throw UsageError("--tool: unknown tool '" + o.tool + "' (known: " + tool_names() + ")");
   }
-  if (o.rate_Hz < app::kRateMin_Hz || o.rate_Hz > app::kRateMax_Hz) {
+  if (o.rate_Hz < app::rate_min_Hz(o.robot) || o.rate_Hz > app::kRateMax_Hz) {
     throw UsageError("--rate " + std::to_string(o.rate_Hz) + ": the servo model runs at " +
-                     std::to_string(app::kRateMin_Hz) + ".." + std::to_string(app::kRateMax_Hz) +
+                     std::to_string(app::rate_min_Hz(o.robot)) + ".." +
+                     std::to_string(app::kRateMax_Hz) +
                      " Hz");
   }
   return o;

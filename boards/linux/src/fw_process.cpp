@@ -15,6 +15,7 @@
 #include "haptos/boards/linux/platform.hpp"
 #include "haptos/boards/sim_link/sim_link_board.hpp"
 #include "haptos/boards/sim_link/udp.hpp"
+#include "haptos/boards/phantom/sim_link_port.hpp"
 #include "haptos/boards/trc/factory.hpp"
 #include "haptos/boards/ur5e/ur5e_board.hpp"
 
@@ -106,10 +107,12 @@ struct BoardStorage {
   std::optional<sl::SimLinkBoard> sim;
   trc::TrcBoardStorage trc;
   std::optional<ur5e::Ur5eBoard> ur5e;
+  phantom::SimBoardStorage phantom;
 };
 
 constexpr std::string_view kSimPrefix = "sim@";
 constexpr std::string_view kUr5ePrefix = "ur5e@";
+constexpr std::string_view kPhantomPrefix = "phantom:";
 
 // The board for `options` (not yet opened); throws UsageError for a bad spec or combination.
 Board& make_board(const FwOptions& options, std::uint8_t n_joints, BoardStorage& storage) {
@@ -148,6 +151,18 @@ Board& make_board(const FwOptions& options, std::uint8_t n_joints, BoardStorage&
     config.rate_Hz = options.rate_Hz;
     storage.ur5e.emplace(config);
     return *storage.ur5e;
+  }
+  if (spec.substr(0, kPhantomPrefix.size()) == kPhantomPrefix) {
+    // The PHANToM 1.0A's card as the sim board emulates it (boards/phantom sim_link_port.hpp),
+    // the only PHANToM backend haptos-fw has: any other phantom: spec gets its error.
+    sl::ErrorText error{};
+    Board* board = phantom::make_sim_board(options.board.c_str(), options.rate_Hz,
+                                           options.lockstep, storage.phantom, error);
+    if (board == nullptr || !options.deadman.empty()) {
+      throw UsageError(board == nullptr ? std::string("--board: ") + error.c_str()
+                                        : "--deadman: the PHANToM's safety switch is on its card");
+    }
+    return *board;
   }
   trc::TrcBoardSpec trc_spec{};
   trc::SpecError error{};

@@ -27,6 +27,10 @@ constexpr double kMaxBiasTorque_Nm = 5.0;
 constexpr double kMaxDriftForce_N = 1.0;  // per √s
 constexpr double kMaxDriftTorque_Nm = 0.1;
 constexpr std::int64_t kMaxSeed = (std::int64_t{1} << 53);
+// The PHANToM's inkwell: the board needs at least one docked cycle to calibrate (4 kHz: 0.25 ms);
+// by default it sits there 50 ms, time for the supervisor's arming.
+constexpr double kMinUndock_s = 1.0e-3;
+constexpr double kDefaultUndock_s = 0.05;
 
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > kMaxName_chars || name.front() == '-') {
@@ -75,8 +79,8 @@ void read_run(const TableReader& root, Scenario& s) {
            t.node("name"));
   }
   s.run.robot = t.string("robot", std::string("puma560"));
-  if (s.run.robot != "puma560") {
-    t.fail("robot", "'" + s.run.robot + "' has no sim board yet (robots: puma560)",
+  if (s.run.robot != kRobotPuma560 && s.run.robot != kRobotPhantom10a) {
+    t.fail("robot", "'" + s.run.robot + "' has no sim board yet (robots: puma560, phantom10a)",
            t.node("robot"));
   }
   s.run.duration_s = t.number("duration_s", 0.0, kMaxDuration_s);
@@ -128,6 +132,22 @@ void read_plant(const TableReader& root, Scenario& s) {
                            " Hz is below the 10 kHz the plant integrates at (need >= " +
                            std::to_string(min_substeps) + ")",
            t.node("substeps"));
+  }
+  if (s.run.robot == kRobotPhantom10a) {
+    // The PHANToM starts docked in its inkwell (the firmware's board calibrates there,
+    // boards/phantom sim_link_port.hpp): no start pose of its own, an undocking time instead.
+    for (const std::string_view key : {"q0_rad", "qd0_rad_per_s"}) {
+      if (t.has(key)) {
+        t.fail(std::string(key), "the phantom10a starts at rest in its inkwell (set undock_s)",
+               t.node(key));
+      }
+    }
+    s.plant.undock_s = t.number("undock_s", kMinUndock_s, s.run.duration_s, kDefaultUndock_s);
+    t.finish();
+    return;
+  }
+  if (t.has("undock_s")) {
+    t.fail("undock_s", "only the phantom10a has an inkwell", t.node("undock_s"));
   }
   s.plant.q0_rad = t.numbers<kPumaJoints>("q0_rad", -kMaxJointAngle_rad, kMaxJointAngle_rad,
                                           JointVec{0.0, -0.5, 0.5, 0.0, 0.3, 0.0});

@@ -208,6 +208,14 @@ void read_faults(const TableReader& root, Scenario& s) {
              t.node("kind"));
     }
     f.kind = *parsed;
+    // The PHANToM's card (boards/phantom): its counters are set from the plant every step with
+    // no injection point, and it has no F/T sensor; three joints.
+    const bool phantom = s.run.robot == kRobotPhantom10a;
+    if (phantom && (f.kind == FaultKind::kEncoderGlitch || f.kind == FaultKind::kFtSpike ||
+                    f.kind == FaultKind::kFtOverload)) {
+      t.fail("kind", "'" + kind + "' is not emulated on the phantom10a's card", t.node("kind"));
+    }
+    const std::size_t n_joints = phantom ? kPhantomJoints : kPumaJoints;
     const double remaining_s = s.run.duration_s - f.t_s;
     const auto read_duration = [&] {
       f.duration_s = t.number("duration_s", period_s, remaining_s);
@@ -242,7 +250,7 @@ void read_faults(const TableReader& root, Scenario& s) {
         read_duration();
         break;
       case FaultKind::kAmpFault:
-        f.joint = static_cast<std::uint32_t>(t.integer("joint", 1, kPumaJoints));
+        f.joint = static_cast<std::uint32_t>(t.integer("joint", 1, static_cast<std::int64_t>(n_joints)));
         read_duration();
         break;
     }

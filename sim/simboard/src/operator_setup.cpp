@@ -1,8 +1,10 @@
 #include "operator_setup.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "fault_injector.hpp"
+#include "haptos/boards/phantom/sim_link_port.hpp"
 #include "haptos/plant/plant_step.hpp"
 #include "haptos/wire/sensor_frame.hpp"
 
@@ -104,83 +106,99 @@ devices::ati::AtiSensorOptions make_ati_options(const scenario::Scenario& s) {
 
 }  // namespace
 
-Rig make_rig(const scenario::Scenario& s, const std::filesystem::path& models_dir) {
+World make_world(const scenario::Scenario& s, const std::filesystem::path& models_dir) {
   const std::filesystem::path drive = models_dir / (s.run.robot + ".drive.toml");
   plant::PlantModel loaded = plant::load_plant(drive);
   plant::PlantOptions options = loaded.options;
   options.substeps = static_cast<int>(s.plant.substeps);
   plant::PlantModel model = plant::make_plant_model(loaded.robot, options);
-  plant::JointVector q0(static_cast<Eigen::Index>(scenario::kPumaJoints));
-  plant::JointVector qd0(static_cast<Eigen::Index>(scenario::kPumaJoints));
-  for (std::size_t j = 0; j < scenario::kPumaJoints; ++j) {
-    q0[static_cast<Eigen::Index>(j)] = s.plant.q0_rad[j];
-    qd0[static_cast<Eigen::Index>(j)] = s.plant.qd0_rad_per_s[j];
+  const bool phantom = s.run.robot == scenario::kRobotPhantom10a;
+  const std::size_t n = phantom ? scenario::kPhantomJoints : scenario::kPumaJoints;
+  plant::JointVector q0(static_cast<Eigen::Index>(n));
+  plant::JointVector qd0 = plant::JointVector::Zero(static_cast<Eigen::Index>(n));
+  for (std::size_t j = 0; j < n; ++j) {
+    q0[static_cast<Eigen::Index>(j)] =
+        phantom ? boards::phantom::kSimInkwellJoint_rad[j] : s.plant.q0_rad[j];
+    if (!phantom) {
+      qd0[static_cast<Eigen::Index>(j)] = s.plant.qd0_rad_per_s[j];
+    }
   }
   plant::PlantState state = plant::make_plant_state(model, q0, qd0);
   hand::OperatorModel hand = hand::make_operator_model(make_script(s, plant::handle_pose(state)));
-  devices::ati::AtiSensorModel ati = devices::ati::make_ati_sensor(model.robot, make_ati_options(s));
-  devices::ati::AtiSensorState ati_state = devices::ati::make_ati_state(ati);
-  return Rig{std::move(model), std::move(state), std::move(hand), std::move(ati),
-             std::move(ati_state)};
+  World world{std::move(model), std::move(state), std::move(hand), !phantom, {}, {}};
+  if (world.has_ati) {
+    world.ati = devices::ati::make_ati_sensor(world.plant.robot, make_ati_options(s));
+    world.ati_state = devices::ati::make_ati_state(world.ati);
+  }
+  return world;
 }
 
-HandStep hand_step(Rig& rig, double t_s, double dt_s, bool forced_release) {
+Joints joint_angles(const World& world) {
+  Joints q{};
+  for (Eigen::Index j = 0; j < world.state.q_rad.size() && j < static_cast<Eigen::Index>(q.size());
+       ++j) {
+    q[static_cast<std::size_t>(j)] = world.state.q_rad[j];
+  }
+  return q;
+}
+
+HandStep hand_step(World& world, double t_s, double dt_s, bool forced_release) {
   HandStep h;
-  h.wrench_base = hand::operator_wrench(rig.hand, t_s, plant::handle_pose(rig.state),
-                                        plant::handle_twist(rig.state));
-  h.deadman_held = hand::deadman_held(rig.hand, t_s) && !forced_release;
+  h.wrench_base = hand::operator_wrench(world.hand, t_s, plant::handle_pose(world.state),
+                                        plant::handle_twist(world.state));
+  h.deadman_held = hand::deadman_held(world.hand, t_s) && !forced_release;
   h.din = h.deadman_held ? wire::kDinDeadmanHeld : 0U;
-  const bool first = t_s == 0.0;
-  const devices::ati::AtiReading reading =
-      devices::ati::ati_sample(rig.ati, rig.ati_state, t_s, first ? 0.0 : dt_s, h.wrench_base,
-                               plant::handle_pose(rig.state), plant::sensor_pose(rig.state));
-  h.rdt = reading.rdt;
+  if (world.has_ati) {
+    const bool first = t_s == 0.0;
+    const devices::ati::AtiReading reading = devices::ati::ati_sample(
+        world.ati, world.ati_state, t_s, first ? 0.0 : dt_s, h.wrench_base,
+        plant::handle_pose(world.state), plant::sensor_pose(world.state));
+    h.rdt = reading.rdt;
+  }
   return h;
 }
 
-void update_card(const Rig& rig, sim::devices::trc::Trc004Emulator& card, std::uint64_t t_ns) {
-  sim::devices::trc::JointArray q{};
-  for (std::size_t j = 0; j < q.size(); ++j) {
-    q[j] = rig.state.q_rad[static_cast<Eigen::Index>(j)];
-  }
-  card.set_joint_angles(q);
-  card.set_time_ns(t_ns);
-}
-
-StepSample sample_of(Rig& rig, std::uint64_t step, double t_s, const HandStep& hand) {
+StepSample sample_of(World& world, std::uint64_t step, double t_s, const HandStep& hand) {
   StepSample s;
   s.step = step;
   s.t_s = t_s;
-  for (std::size_t j = 0; j < scenario::kPumaJoints; ++j) {
-    s.q_rad[j] = rig.state.q_rad[static_cast<Eigen::Index>(j)];
-    s.qd_rad_per_s[j] = rig.state.qd_rad_per_s[static_cast<Eigen::Index>(j)];
+  const auto n = std::min(world.state.q_rad.size(), static_cast<Eigen::Index>(s.q_rad.size()));
+  for (Eigen::Index j = 0; j < n; ++j) {
+    s.q_rad[static_cast<std::size_t>(j)] = world.state.q_rad[j];
+    s.qd_rad_per_s[static_cast<std::size_t>(j)] = world.state.qd_rad_per_s[j];
   }
-  s.p_handle_m = arr(plant::handle_position_m(rig.state));
-  const Eigen::Matrix3d& R = plant::handle_pose(rig.state).R;
+  s.p_handle_m = arr(plant::handle_position_m(world.state));
+  const Eigen::Matrix3d& R = plant::handle_pose(world.state).R;
   for (int i = 0; i < 3; ++i) {
     s.R_handle[static_cast<std::size_t>(i)] = arr(R.row(i).transpose());
   }
-  s.v_handle_m_per_s = arr(plant::handle_twist(rig.state).head<3>());
-  s.w_handle_rad_per_s = arr(plant::handle_twist(rig.state).tail<3>());
+  s.v_handle_m_per_s = arr(plant::handle_twist(world.state).head<3>());
+  s.w_handle_rad_per_s = arr(plant::handle_twist(world.state).tail<3>());
   s.f_hand_N = arr(hand.wrench_base.head<3>());
   s.m_hand_Nm = arr(hand.wrench_base.tail<3>());
-  s.kinetic_energy_J = plant::kinetic_energy_J(rig.plant, rig.state);
+  s.kinetic_energy_J = plant::kinetic_energy_J(world.plant, world.state);
   s.deadman_held = hand.deadman_held;
   return s;
 }
 
-void step_plant(Rig& rig, const sim::devices::trc::JointArray& tau_Nm, bool power_on,
+void step_plant(World& world, const Joints& tau_Nm, bool power_on, bool held,
                 const HandStep& hand, double dt_s) {
+  if (held) {
+    world.state.qd_rad_per_s.setZero();
+    world.state.t_s += dt_s;
+    return;
+  }
+  const Eigen::Index n = world.state.q_rad.size();
   plant::PlantInput in;
-  in.tau_motor_Nm = plant::JointVector::Zero(static_cast<Eigen::Index>(scenario::kPumaJoints));
-  for (std::size_t j = 0; j < tau_Nm.size(); ++j) {
-    in.tau_motor_Nm[static_cast<Eigen::Index>(j)] = tau_Nm[j];
+  in.tau_motor_Nm = plant::JointVector::Zero(n);
+  for (Eigen::Index j = 0; j < n && j < static_cast<Eigen::Index>(tau_Nm.size()); ++j) {
+    in.tau_motor_Nm[j] = tau_Nm[static_cast<std::size_t>(j)];
   }
   // trc.md §5: the PUMA's brakes are released with arm power and engage without it.
-  in.brake_engaged = power_on ? 0U : rig.plant.brake_mask;
+  in.brake_engaged = power_on ? 0U : world.plant.brake_mask;
   in.F_ext = hand.wrench_base;
   in.wrench_frame = plant::WrenchFrame::kBase;
-  static_cast<void>(plant::plant_step(rig.plant, rig.state, in, dt_s));
+  static_cast<void>(plant::plant_step(world.plant, world.state, in, dt_s));
 }
 
 }  // namespace haptos::simboard

@@ -1,5 +1,6 @@
-// The simulated world of one run — plant, operator (hand + dead-man), ATI sensor — built from a
-// scenario, and the per-step functions the run loop calls on it.
+// The simulated world of one run — plant, operator (hand + dead-man), ATI sensor (the PUMA's; the
+// PHANToM has none) — built from a scenario, and the per-step functions the run loop calls on it.
+// The card between the world and the firmware is the board rig's (board_rig.hpp).
 #pragma once
 
 #include <array>
@@ -11,23 +12,27 @@
 #include "haptos/plant/plant_model.hpp"
 #include "haptos/plant/plant_state.hpp"
 #include "haptos/scenario/scenario.hpp"
-#include "haptos/sim/devices/trc/trc004_emulator.hpp"
 #include "trace.hpp"
 
 namespace haptos::simboard {
 
-struct Rig {
+struct World {
   plant::PlantModel plant;
   plant::PlantState state;
   hand::OperatorModel hand;
+  bool has_ati = false;  // the PUMA's handle sensor
   devices::ati::AtiSensorModel ati;
   devices::ati::AtiSensorState ati_state;
 };
 
-// Loads <models_dir>/<robot>.drive.toml, puts the arm at q0, turns the operator timeline into
-// the operator model's script (offsets from the handle's start position) and the F/T faults
-// into the sensor model's injections. Throws std::runtime_error / std::invalid_argument (one line).
-[[nodiscard]] Rig make_rig(const scenario::Scenario& s, const std::filesystem::path& models_dir);
+// Loads <models_dir>/<robot>.drive.toml, puts the arm at q0 (the PUMA's [plant] q0_rad, the
+// PHANToM's inkwell pose), turns the operator timeline into the operator model's script (offsets
+// from the handle's start position) and the F/T faults into the sensor model's injections. Throws
+// std::runtime_error / std::invalid_argument (one line).
+[[nodiscard]] World make_world(const scenario::Scenario& s, const std::filesystem::path& models_dir);
+
+// The plant's joint angles, padded with zeros to the trace's six.
+[[nodiscard]] Joints joint_angles(const World& world);
 
 // What the hand does in one step.
 struct HandStep {
@@ -37,16 +42,16 @@ struct HandStep {
   std::array<std::uint8_t, devices::ati::kRdtRecord_B> rdt{};
 };
 
-[[nodiscard]] HandStep hand_step(Rig& rig, double t_s, double dt_s, bool forced_release);
-
-// The card's plant side at time t: joint angles (its counters) and the watchdog clock.
-void update_card(const Rig& rig, sim::devices::trc::Trc004Emulator& card, std::uint64_t t_ns);
+[[nodiscard]] HandStep hand_step(World& world, double t_s, double dt_s, bool forced_release);
 
 // The step's ground truth for the trace (before the plant moves on).
-[[nodiscard]] StepSample sample_of(Rig& rig, std::uint64_t step, double t_s, const HandStep& hand);
+[[nodiscard]] StepSample sample_of(World& world, std::uint64_t step, double t_s,
+                                   const HandStep& hand);
 
-// Integrates the plant over one period with the card's torques; brakes engage without power.
-void step_plant(Rig& rig, const sim::devices::trc::JointArray& tau_Nm, bool power_on,
+// Integrates the plant over one period with the card's torques (the first n joints); brakes
+// engage without power (the PUMA's joints 1–3; the PHANToM has none). held: the plant is held at
+// rest where it is (the PHANToM docked in its inkwell).
+void step_plant(World& world, const Joints& tau_Nm, bool power_on, bool held,
                 const HandStep& hand, double dt_s);
 
 }  // namespace haptos::simboard

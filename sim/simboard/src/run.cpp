@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <algorithm>
 #include <iterator>
+#include <memory>
 #include <stdexcept>
 
 #include "firmware_process.hpp"
@@ -16,15 +17,13 @@
 #include "haptos/devices/ati/ati_sensor.hpp"
 #include "haptos/plant/plant_step.hpp"
 #include "haptos/scenario/parse.hpp"
-#include "haptos/sim/devices/trc/sim_link_server.hpp"
-#include "haptos/sim/devices/trc/trc004_emulator.hpp"
+#include "board_rig.hpp"
 #include "operator_setup.hpp"
 
 namespace haptos::simboard {
 namespace {
 
 namespace link = boards::sim_link;
-namespace trc = sim::devices::trc;
 
 constexpr std::uint64_t kNsPerS = 1'000'000'000;
 constexpr double kNmPerUNm = 1.0e-6;  // telemetry torques are µN·m
@@ -35,10 +34,6 @@ constexpr std::chrono::seconds kLockstepStepTimeout{5};
 constexpr std::chrono::milliseconds kFirmwareStopGrace{3000};
 constexpr std::uint64_t kTailDrain_ns = 200'000'000;
 constexpr std::chrono::milliseconds kShutdownServeTimeout{20};
-// The TRC card's hardware watchdog (trc.md §5 does not give its timeout; ASSUMPTION: 10 ms, ten
-// missed 1 kHz cycles): with no end-of-cycle write for that long the card forces the DACs to
-// zero and drops amplifier power.
-constexpr std::uint64_t kCardWatchdog_ns = 10'000'000;
 
 link::UdpAddress loopback(std::uint16_t port) {
   link::UdpAddress a{};
@@ -171,17 +166,9 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
   const auto n_steps = static_cast<std::uint64_t>(std::llround(s.run.duration_s * s.run.rate_Hz));
 
   const std::vector<ResolvedParam> params = resolve_tool_params(s);
-  Rig rig = make_rig(s, options.models_dir);
+  World world = make_world(s, options.models_dir);
   const FaultSchedule faults = make_fault_schedule(s);
-
-  trc::Trc004Config card_config;
-  card_config.watchdog_timeout_ns = kCardWatchdog_ns;
-  // The card was calibrated before this run (CALIB survives PC restarts, trc.md §2): its counters
-  // hold absolute positions, so the driver does not preset them to READY and the arm may start
-  // in the scenario's q0.
-  card_config.calibrated_at_power_up = true;
-  trc::Trc004Emulator card(card_config);
-  trc::SimLinkServer server;
+  const std::unique_ptr<BoardRig> board = make_board_rig(s);
 
   link::UdpSocket telemetry_sock{};
   if (link::udp_bind(telemetry_sock, loopback(0)) != link::UdpResult::kOk) {
@@ -194,7 +181,8 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
   }
 
   std::vector<std::string> args = {
-      "--board", "trc:sim@127.0.0.1:" + std::to_string(server.port()),
+      "--board", board->board_spec(),
+      "--robot", board->robot(),
       "--telemetry", "udp://127.0.0.1:" + std::to_string(telemetry_sock.local.port),
       "--telemetry-decimation", "1",
       "--control", "udp://127.0.0.1:" + std::to_string(control_port),
@@ -206,13 +194,10 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
   FirmwareProcess firmware(options.firmware_path, args);
 
   const auto t_wall0 = std::chrono::steady_clock::now();
-  trc::StepInputs inputs;
-  inputs.lockstep = !options.realtime;
-  update_card(rig, card, 0);
-  if (trc::accept_firmware(card, server, inputs, kFirmwareStartTimeout) !=
-      trc::StepResult::kEndOfCycle) {
-    throw std::runtime_error("haptos-fw did not open its TRC board within " +
-                             std::to_string(kFirmwareStartTimeout.count()) + " s");
+  if (!board->accept(world, !options.realtime, kFirmwareStartTimeout)) {
+    throw std::runtime_error(std::string("haptos-fw did not open its ") + board->robot() +
+                             " board within " + std::to_string(kFirmwareStartTimeout.count()) +
+                             " s");
   }
 
   std::uint32_t control_seq = 0;
@@ -230,7 +215,6 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
     send_control(f, 0);
   }
 
-  std::array<std::int32_t, scenario::kPumaJoints> glitch_applied{};
   timespec deadline{};
   ::clock_gettime(CLOCK_MONOTONIC, &deadline);
   std::uint64_t last_start_ns = 0;
@@ -270,30 +254,23 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
     }
 
     const StepInjection inj = injection_at(faults, k);
-    for (std::size_t j = 0; j < scenario::kPumaJoints; ++j) {
-      const std::int32_t delta = inj.glitch_counts[j] - glitch_applied[j];
-      if (delta != 0) {
-        card.glitch_encoder(j, delta);
-        glitch_applied[j] = inj.glitch_counts[j];
-      }
-    }
-    card.amp_fault(inj.amp_fault);
-    const HandStep hand = hand_step(rig, t_s, period_s, inj.deadman_release);
-    update_card(rig, card, t_ns);
+    board->inject(inj);
+    const HandStep hand = hand_step(world, t_s, period_s, inj.deadman_release);
+    board->present(world, hand, t_ns);
 
+    LinkInputs inputs;
     inputs.t_sim_ns = t_ns + inj.late_ns;
     inputs.sim_step = static_cast<std::uint32_t>(k);
-    inputs.din = hand.din;
-    inputs.ft_valid = true;
-    inputs.ft_rdt = hand.rdt;
-    inputs.inject = inj.drop ? wire::kInjectDropped : 0U;
+    inputs.lockstep = !options.realtime;
+    inputs.hand = &hand;
+    inputs.dropped = inj.drop;
     inputs.corrupt = inj.corrupt;
 
     bool served = false;
     if (!inj.stall) {
       const auto timeout = options.realtime ? std::chrono::nanoseconds(period_ns)
                                             : std::chrono::nanoseconds(kLockstepStepTimeout);
-      served = trc::serve_step(card, server, inputs, timeout) == trc::StepResult::kEndOfCycle;
+      served = board->serve(inputs, timeout);
       if (!served && !options.realtime) {
         throw std::runtime_error("haptos-fw did not finish cycle " + std::to_string(k) +
                                  (firmware.running()
@@ -303,20 +280,19 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
       if (served) {
         trace.served_steps.push_back(k);
       }
+    } else {
+      board->idle();
     }
     drain_telemetry(telemetry_sock, 0, t_ns, recording, trace);
 
-    StepSample sample = sample_of(rig, k, t_s, hand);
-    sample.power_on = card.power_on();
-    sample.watchdog_tripped = card.watchdog_tripped();
+    StepSample sample = sample_of(world, k, t_s, hand);
+    sample.power_on = board->power_on();
+    sample.watchdog_tripped = board->watchdog_tripped();
     sample.served = served;
     sample.injected = inj.any();
-    const trc::JointArray tau = card.dac_torques_Nm();
-    for (std::size_t j = 0; j < scenario::kPumaJoints; ++j) {
-      sample.tau_dac_Nm[j] = tau[j];
-    }
+    sample.tau_dac_Nm = board->torques_Nm();
     trace.steps.push_back(sample);
-    step_plant(rig, tau, sample.power_on, hand, period_s);
+    step_plant(world, sample.tau_dac_Nm, sample.power_on, board->holds_plant(t_s), hand, period_s);
 
     if (!options.quiet && k > 0 && k % s.run.rate_Hz == 0) {
       const TelemetrySample* last = trace.telemetry.empty() ? nullptr : &trace.telemetry.back();
@@ -335,20 +311,23 @@ RunResult run_scenario(const scenario::Scenario& s, const RunOptions& options,
   firmware.interrupt();
   const auto stop_deadline = std::chrono::steady_clock::now() + kFirmwareStopGrace;
   std::uint64_t k = n_steps;
+  const HandStep still = hand_step(world, static_cast<double>(k * period_ns) / kNsPerS, period_s,
+                                   false);
   while (firmware.running() && std::chrono::steady_clock::now() < stop_deadline) {
+    LinkInputs inputs;
     inputs.t_sim_ns = k * period_ns;
     inputs.sim_step = static_cast<std::uint32_t>(k);
-    inputs.inject = 0;
-    inputs.corrupt = false;
-    card.set_time_ns(inputs.t_sim_ns);
-    static_cast<void>(trc::serve_step(card, server, inputs, kShutdownServeTimeout));
+    inputs.lockstep = !options.realtime;
+    inputs.hand = &still;
+    board->present(world, still, inputs.t_sim_ns);
+    static_cast<void>(board->serve(inputs, kShutdownServeTimeout));
     drain_telemetry(telemetry_sock, 0, inputs.t_sim_ns, recording, trace);
     ++k;
   }
   result.firmware_killed = firmware.running();
   result.firmware_exit = firmware.kill_and_wait();
   drain_telemetry(telemetry_sock, 0, k * period_ns, recording, trace);
-  trace.rejected_datagrams += server.rejected_datagrams();
+  trace.rejected_datagrams += board->rejected_datagrams();
   trace.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
   link::udp_close(telemetry_sock);

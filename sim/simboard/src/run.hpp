@@ -1,8 +1,9 @@
 // One scenario run: the sim board as lockstep master (brief item 4, DESIGN §5). Per servo step k
 // (simulated time t = k T):
-//   operator wrench + dead-man at t → ATI record → TRC004 counters from the plant's q → fault
-//   injection → snapshot to haptos-fw and its register writes back (serve_step) → telemetry and
-//   events drained → the card's DAC torques and power → plant integrated over [t, t + T).
+//   fault injection → operator wrench + dead-man at t (→ ATI record, PUMA) → the card's counters
+//   and switches from the plant (board_rig.hpp: TRC004 or PHANToM card) → snapshot to haptos-fw
+//   and its register writes back → telemetry and events drained → the card's torques and power →
+//   plant integrated over [t, t + T) (held while the PHANToM sits in its inkwell).
 // Control frames go to the firmware's control port at the start of the step their time falls in.
 // Real-time mode runs the same loop paced by absolute deadlines (clock_nanosleep).
 #pragma once

@@ -29,12 +29,16 @@ std::string joined(const std::vector<std::string>& words) {
 ToolChecker torus_checker();  // checks_torus.cpp
 ToolChecker dumbbell_checker();  // checks_dumbbell.cpp
 ToolChecker shift_checker();  // checks_shift.cpp
+ToolChecker phantom_contact_checker();  // checks_phantom_contact.cpp
+ToolChecker phantom_guidance_checker();  // checks_phantom_guidance.cpp
 
 const std::vector<ToolChecker>& tool_checkers() {
   static const std::vector<ToolChecker> checkers = {
       torus_checker(),
       dumbbell_checker(),
       shift_checker(),
+      phantom_contact_checker(),
+      phantom_guidance_checker(),
   };
   return checkers;
 }

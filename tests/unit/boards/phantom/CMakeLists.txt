@@ -10,3 +10,10 @@ if(TARGET haptos_twin_phantom)
   target_compile_definitions(phantom_board_tests PRIVATE
     HAPTOS_MODELS_DIR="${PROJECT_SOURCE_DIR}/shared/models")
 endif()
+# The sim-link port against the card served on the sim link (sim/devices/phantom), in-process.
+if(TARGET haptos_sim_phantom AND TARGET haptos_phantom_sim)
+  haptos_test(phantom_sim_link_tests
+    SOURCES sim_link_port_test.cpp
+    DEPS haptos_phantom_sim haptos_sim_phantom
+    LABELS unit)
+endif()

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "haptos/scenario/parse.hpp"
+#include "parse_error.hpp"
 
 namespace haptos::scenario {
 namespace {
@@ -17,15 +18,6 @@ duration_s = 2.0
 [tool]
 name = "gravity"
 )";
-
-std::string error_of(const std::string& text) {
-  try {
-    static_cast<void>(parse_scenario(text, "bad.toml"));
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 TEST(ScenarioParse, MinimalFileGetsTheDocumentedDefaults) {
   const Scenario s = parse_scenario(kMinimal, "min.toml");

@@ -20,6 +20,12 @@ inline constexpr std::size_t kPumaJoints = 6;
 using Vec3 = std::array<double, 3>;
 using JointVec = std::array<double, kPumaJoints>;
 
+// The robots with a sim board (RunSpec::robot): the PUMA 560 on its TRC card (6 joints) and the
+// PHANToM 1.0A on its interface card (3 joints, boards/phantom).
+inline constexpr const char* kRobotPuma560 = "puma560";
+inline constexpr const char* kRobotPhantom10a = "phantom10a";
+inline constexpr std::size_t kPhantomJoints = 3;
+
 enum class ClockMode : std::uint8_t { kLockstep, kRealtime };
 
 struct RunSpec {
@@ -46,8 +52,9 @@ struct ToolSpec {
 
 struct PlantSpec {
   std::uint32_t substeps = 10;  // plant substeps per servo period (substeps * rate >= 10 kHz)
-  JointVec q0_rad{};
+  JointVec q0_rad{};        // puma560
   JointVec qd0_rad_per_s{};
+  double undock_s = 0.0;    // phantom10a: the stylus leaves its inkwell at this time (at rest before)
 };
 
 // The ATI F/T model at the handle (sim/devices/ati, devices.md §3): white noise and random-walk

@@ -11,6 +11,7 @@
 #include "haptos/model/load_robot.hpp"
 #include "haptos/tools/phantom/contact_tool.hpp"
 #include "haptos/twins/phantom/contact_twin.hpp"
+#include "haptos/twins/phantom/decay_fit.hpp"
 #include "phantom_rig.hpp"
 
 namespace haptos::test::phantom {
@@ -20,7 +21,6 @@ namespace tp = tools::phantom;
 namespace tw = twins::phantom;
 constexpr double kY0_m = 0.020;                  // seed 003 §6.1
 constexpr double kPlaneZ_m = kY0_m - tw::kL2_m;  // φ = z + l2 − y0 = 0
-constexpr double kPi = 3.141592653589793;
 
 Eigen::Vector3d ik(const Eigen::Vector3d& p) {
   Eigen::Vector3d q;
@@ -115,48 +115,6 @@ TEST(PhantomContactLoop, StaticPlaneHoldsTheTipWithinEpsilonWhilePressingAndSlid
   RecordProperty("hold_hand_N", std::to_string(hold_hand / n_hold));
 }
 
-// Natural frequency and damping ratio of a decaying oscillation about 0: the period from the zero
-// crossings, ζ from the logarithmic decrement of successive half-cycle extrema.
-struct Fit {
-  double omega_n = 0.0;
-  double zeta = 0.0;
-  int half_cycles = 0;
-};
-
-Fit fit_decay(const std::vector<double>& t, const std::vector<double>& x) {
-  std::vector<double> crossings;
-  std::vector<double> extrema;
-  double extreme = 0.0;
-  for (std::size_t k = 1; k < x.size(); ++k) {
-    if ((x[k - 1] < 0.0) != (x[k] < 0.0)) {
-      const double frac = x[k - 1] / (x[k - 1] - x[k]);
-      crossings.push_back(t[k - 1] + frac * (t[k] - t[k - 1]));
-      if (crossings.size() > 1) {
-        extrema.push_back(std::abs(extreme));
-      }
-      extreme = 0.0;
-    }
-    if (!crossings.empty() && std::abs(x[k]) > std::abs(extreme)) {
-      extreme = x[k];
-    }
-  }
-  Fit f;
-  if (crossings.size() < 3 || extrema.size() < 2) {
-    return f;
-  }
-  const double half_period = (crossings.back() - crossings.front()) / (crossings.size() - 1.0);
-  const double omega_d = kPi / half_period;
-  double log_dec = 0.0;
-  for (std::size_t k = 1; k < extrema.size(); ++k) {
-    log_dec += std::log(extrema[k - 1] / extrema[k]);
-  }
-  log_dec /= (extrema.size() - 1.0);  // per half cycle: π ζ / √(1 − ζ²)
-  f.zeta = log_dec / std::sqrt(kPi * kPi + log_dec * log_dec);
-  f.omega_n = omega_d / std::sqrt(1.0 - f.zeta * f.zeta);
-  f.half_cycles = static_cast<int>(crossings.size()) - 1;
-  return f;
-}
-
 TEST(PhantomContactLoop, DynamicObjectAfterReleaseFollowsMassSpringDamper) {
   constexpr std::int32_t kMass_mg = 50'000;
   // √(k/m) = 50.6 rad/s (8.05 Hz), ζ = b / (2 √(k m)) = 0.100. Stiff enough that the Coulomb
@@ -201,15 +159,15 @@ TEST(PhantomContactLoop, DynamicObjectAfterReleaseFollowsMassSpringDamper) {
     left_contact =
         left_contact || s.words[tp::kContactPhase] == static_cast<std::int32_t>(tp::Phase::kFree);
   });
-  const Fit fit = fit_decay(ts, phis);
+  const tw::DecayFit fit = tw::fit_decay(ts, phis);
   const double omega_n = std::sqrt(k / m);
   const double zeta = b / (2.0 * std::sqrt(k * m));
   EXPECT_LT(depth_at_release, -0.003);  // pressed in
   EXPECT_FALSE(left_contact);           // the oscillation stays inside the ε band
   EXPECT_GE(fit.half_cycles, 6);
-  EXPECT_NEAR(fit.omega_n, omega_n, 0.05 * omega_n);
+  EXPECT_NEAR(fit.omega_n_rad_per_s, omega_n, 0.05 * omega_n);
   EXPECT_NEAR(fit.zeta, zeta, 0.05 * zeta);
-  RecordProperty("omega_n_measured", std::to_string(fit.omega_n));
+  RecordProperty("omega_n_measured", std::to_string(fit.omega_n_rad_per_s));
   RecordProperty("omega_n_expected", std::to_string(omega_n));
   RecordProperty("zeta_measured", std::to_string(fit.zeta));
   RecordProperty("zeta_expected", std::to_string(zeta));
