@@ -1,15 +1,22 @@
 # HIL tests (issue 4): haptos-fw (the unchanged firmware process) against haptos-simboard in
 # lockstep, one CTest per shipped scenario; each passes when every [expect] of its scenario holds
 # (the sim board's exit status). Plus the bad-scenario and bad-flag tests, which run nothing.
-file(GLOB _scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/scenarios/puma560/*.toml)
-foreach(_file IN LISTS _scenarios)
-  get_filename_component(_name ${_file} NAME_WE)
-  haptos_script_test(hil.puma560.${_name}
-    COMMAND $<TARGET_FILE:haptos-simboard> ${_file} --quiet
-            --out ${CMAKE_CURRENT_BINARY_DIR}/out/${_name}
-    LABELS hil
-    TIMEOUT 600)
-endforeach()
+#
+# haptos_hil_scenarios(<robot> <runner command...>): one CTest hil.<robot>.<name> per
+# sim/scenarios/<robot>/<name>.toml, running `<runner command...> FILE --quiet --out DIR`
+# (the sim board's and haptos-ursim's common flags; both exit 0 only when every check holds).
+function(haptos_hil_scenarios robot)
+  file(GLOB _files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/sim/scenarios/${robot}/*.toml)
+  foreach(_file IN LISTS _files)
+    get_filename_component(_name ${_file} NAME_WE)
+    haptos_script_test(hil.${robot}.${_name}
+      COMMAND ${ARGN} ${_file} --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/out/${_name}
+      LABELS hil
+      TIMEOUT 600)
+  endforeach()
+endfunction()
+
+haptos_hil_scenarios(puma560 $<TARGET_FILE:haptos-simboard>)
 
 # name | file in bad/ | what the one stderr line must say
 set(_bad

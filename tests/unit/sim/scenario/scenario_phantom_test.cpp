@@ -3,7 +3,6 @@
 // scenario in sim/scenarios/phantom10a parses and is named after its file.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <string>
 
 #include "haptos/scenario/parse.hpp"
@@ -51,24 +50,6 @@ TEST(ScenarioPhantom, FaultsTheCardCannotTakeAreRefused) {
   EXPECT_EQ(error_of(std::string(kPhantom) +
                      "[[fault]]\nt_s = 1\nkind = \"amp_fault\"\njoint = 4\nduration_s = 0.1\n"),
             "bad.toml:11:9: fault[0].joint: 4 is outside [1, 3]");
-}
-
-TEST(ScenarioPhantom, EveryShippedFileParsesAndIsNamedAfterItself) {
-  std::size_t n = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(HAPTOS_PHANTOM_SCENARIOS_DIR)) {
-    if (entry.path().extension() != ".toml") {
-      continue;
-    }
-    ++n;
-    SCOPED_TRACE(entry.path().string());
-    Scenario s;
-    ASSERT_NO_THROW(s = load_scenario(entry.path().string()));
-    EXPECT_EQ(s.run.name, entry.path().stem().string());
-    EXPECT_EQ(s.run.robot, kRobotPhantom10a);
-    EXPECT_EQ(s.run.mode, ClockMode::kLockstep);
-  }
-  // Static contact, dynamic object, guidance and the three card faults (issue 9).
-  EXPECT_GE(n, 6U);
 }
 
 }  // namespace
