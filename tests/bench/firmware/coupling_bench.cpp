@@ -1,7 +1,10 @@
 // The coupling tool's cycle on the host (issue 8: <= 10 µs per 500 Hz cycle): the whole tool step
 // (both arms' B, J̇ q̇, C q̇, the virtual arm's two 1 ms ZOH steps, Γ and its damped solve), with
 // FK, J and g of the real arm as servo_step computes them before the tool, and the law's parts:
-//   coupling/tool_step        coupling_tool_step (what servo_step calls)
+//   coupling/tool_step        coupling_tool_step (what servo_step calls: B2, C2 q̇2 held over
+//                             the two 1 ms substeps)
+//   coupling/tool_step_renewed  the same with B2, C2 q̇2 renewed at the second substep (session 4's
+//                             cycle: the before of the hold's saving)
 //   coupling/tool_step_fk     the same plus the real arm's FK, Jacobians and g(q)
 //   coupling/arm_terms        one arm's B⁻¹ Jᵀ, Γ_i, A_i (after its dynamics)
 //   coupling/solve            Γ̂ condition estimate (LDLᵀ) + the damped pseudo-inverse (eq. 3.32)
@@ -90,17 +93,19 @@ std::unique_ptr<runtime::ToolState> selected_tool() {
   return state;
 }
 
-void BM_ToolStep(benchmark::State& st) {
+template <tools::SubstepDynamics kSubsteps>
+void BM_ToolCycle(benchmark::State& st) {
   auto tool = selected_tool();
   std::size_t k = 0;
   for (auto _ : st) {
     Input& in = inputs()[k++ & (kStates - 1)];
     runtime::JointArray<runtime::QTorque> tau{};
-    tools::coupling_tool_step(tool_input(in, true), *tool, tau);
+    tools::coupling_tool_cycle(tool_input(in, true), *tool, tau, kSubsteps);
     benchmark::DoNotOptimize(tau);
   }
 }
-BENCHMARK(BM_ToolStep)->Name("coupling/tool_step");
+BENCHMARK(BM_ToolCycle<tools::SubstepDynamics::kHeld>)->Name("coupling/tool_step");
+BENCHMARK(BM_ToolCycle<tools::SubstepDynamics::kRenewed>)->Name("coupling/tool_step_renewed");
 
 void BM_ToolStepWithFk(benchmark::State& st) {
   auto tool = selected_tool();

@@ -126,7 +126,8 @@ CouplingState& coupling_state(ToolState& state) noexcept {
   return *state_in(mem);
 }
 
-void coupling_tool_step(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm) noexcept {
+void coupling_tool_cycle(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm,
+                         SubstepDynamics substeps) noexcept {
   if (in.robot == nullptr || in.robot_data == nullptr) {
     return;
   }
@@ -183,13 +184,20 @@ void coupling_tool_step(const ToolInput& in, ToolState& state, JointArray<QTorqu
     if (k >= n_sub) {
       break;
     }
-    if (k > 0) {
+    if (k > 0 && substeps == SubstepDynamics::kRenewed) {
       coupling::virtual_arm_prepare(model, cfg, cs.arm, false, contact);
+    } else if (k > 0) {
+      // B2 and C q̇ held from the period's start (virtual_arm.hpp), the kinematics renewed.
+      coupling::virtual_arm_kinematics(model, cfg, cs.arm, contact);
     }
     JointArray<QTorque> tau2{};
     coupling::constraint_torque(model, cs.arm.J_base_tool, sol.u, false, tau2);
     static_cast<void>(coupling::virtual_arm_advance(model, cfg, cs.arm, contact, tau2, h_s));
   }
+}
+
+void coupling_tool_step(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm) noexcept {
+  coupling_tool_cycle(in, state, tau_Nm, SubstepDynamics::kHeld);
 }
 
 }  // namespace haptos::tools

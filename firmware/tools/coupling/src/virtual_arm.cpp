@@ -108,6 +108,15 @@ void virtual_arm_prepare(const robot::RobotModel& model, const VirtualArmConfig&
   joint_stops(model, data, contact);
 }
 
+void virtual_arm_kinematics(const robot::RobotModel& model, const VirtualArmConfig& cfg,
+                            robot::RobotData& data, VirtualContact& contact) noexcept {
+  robot::forward_kinematics(model, data);
+  robot::jacobians(model, data);
+  contact = VirtualContact{};
+  wall_contact(cfg, data, contact);
+  joint_stops(model, data, contact);
+}
+
 void contact_torque(const robot::RobotModel& model, const robot::RobotData& data,
                     const VirtualContact& contact, JointArray<QTorque>& tau_Nm) noexcept {
   const fx::Vec<robot::kMaxJoints, QTorque> t =

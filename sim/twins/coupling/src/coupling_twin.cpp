@@ -68,19 +68,22 @@ struct ContactD {
   JointVector tau_stop;
 };
 
-// The virtual arm's kinematics, scaled dynamics and contact at (q2, q̇2) (virtual_arm.hpp).
-ContactD prepare_virtual(CouplingTwin& t) {
+// The virtual arm's kinematics and contact at (q2, q̇2), and with `dynamics` its J̇ q̇, scaled
+// B2 and C q̇ too (virtual_arm.hpp; without, those of the last call are held).
+ContactD prepare_virtual(CouplingTwin& t, bool dynamics) {
   const model::RobotModelD& r = t.robot;
   const int n = r.n_joints;
   model::RobotDataD& d = t.d2;
   model::jacobians(r, d, t.q2);
-  model::jacobian_dot_qd(r, d, t.q2, t.qd2);
-  model::crba(r, d, t.q2);
-  d.M_kg_m2 = t.params.mass_scale * d.M_rigid_kg_m2;
-  for (int j = 0; j < n; ++j) {
-    d.M_kg_m2(j, j) += r.drives[static_cast<std::size_t>(j)].armature_kg_m2;
+  if (dynamics) {
+    model::jacobian_dot_qd(r, d, t.q2, t.qd2);
+    model::crba(r, d, t.q2);
+    d.M_kg_m2 = t.params.mass_scale * d.M_rigid_kg_m2;
+    for (int j = 0; j < n; ++j) {
+      d.M_kg_m2(j, j) += r.drives[static_cast<std::size_t>(j)].armature_kg_m2;
+    }
+    model::velocity_torque(r, d, t.q2, t.qd2);
   }
-  model::velocity_torque(r, d, t.q2, t.qd2);
   ContactD c;
   c.tau_stop = JointVector::Zero(n);
   const double k = t.params.wall_stiffness_N_per_m;
@@ -189,7 +192,7 @@ CycleD coupling_step(CouplingTwin& t, const JointVector& q1, const JointVector& 
   model::gravity_torque(r, d1, q1);
   const JointVector tau_ext1 = d1.J_base_tool.transpose() * h1_tool_base;
 
-  ContactD contact = prepare_virtual(t);
+  ContactD contact = prepare_virtual(t, true);
   const JointVector mu = JointVector::Zero(n);
   const ArmTermsD t1 = arm_terms(d1, qd1, tau_ext1, 1.0, mu);
   const ArmTermsD t2 = arm_terms(t.d2, t.qd2, contact_torque(t.d2, contact), t.params.mass_scale, mu);
@@ -214,7 +217,7 @@ CycleD coupling_step(CouplingTwin& t, const JointVector& q1, const JointVector& 
   const double h = 1.0 / (t.params.rate_Hz * n_sub);
   for (int k = 0; k < n_sub; ++k) {
     if (k > 0) {
-      contact = prepare_virtual(t);
+      contact = prepare_virtual(t, t.params.renew_substep_dynamics);
     }
     const JointVector tau = t.d2.J_base_tool.transpose() * (c.solution.u + contact.h_wall) +
                             contact.tau_stop - t.params.mass_scale * t.d2.tau_velocity_Nm -

@@ -8,7 +8,8 @@
 //   2. the virtual arm's kinematics and dynamics at its state, its wall and joint-stop forces;
 //   3. e, ẏ, A1, A2, Γ and u (eq. 3.21, 3.34);
 //   4. τ1 = -J1ᵀ u + the gravity tool's compensation of the real arm (gravity_tool.hpp), the
-//      command; the virtual arm advanced by ceil(T / 1 ms) ZOH steps under J2ᵀ u (u held).
+//      command; the virtual arm advanced by ceil(T / 1 ms) ZOH steps under J2ᵀ u (u held; B2 and
+//      C2 q̇2 held from step 1, the kinematics and contacts renewed per step: virtual_arm.hpp).
 // While the supervisor holds the torque off (and on selection) the virtual arm is re-anchored to
 // the real one: q2 = q1 (+ the elbow offset below), q̇2 = q̇1, and Δp, ΔR are taken from the two
 // arms' poses (eq. 3.2), so coupling always starts with e = 0.
@@ -134,6 +135,15 @@ static_assert(sizeof(CouplingMemory) <= runtime::kToolMemoryBytes, "the virtual 
 // The virtual arm in `state`'s memory (constructed on first use), for the tests and telemetry.
 [[nodiscard]] CouplingState& coupling_state(ToolState& state) noexcept;
 
+// How the virtual arm's later substeps of a servo period get B2 and C2 q̇2: held from the first
+// (what the tool runs; virtual_arm.hpp states the approximation) or renewed at each (the exact
+// ZOH of eq. 4.2 at h = 1 ms, for the benchmark's before/after and the tests' bound).
+enum class SubstepDynamics : std::uint8_t { kHeld, kRenewed };
+
+void coupling_tool_cycle(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm,
+                         SubstepDynamics substeps) noexcept;
+
+// The tool's step: coupling_tool_cycle with SubstepDynamics::kHeld.
 void coupling_tool_step(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm) noexcept;
 
 inline constexpr runtime::ToolEntry kCouplingTool{kCouplingToolId, "coupling", &coupling_tool_step,

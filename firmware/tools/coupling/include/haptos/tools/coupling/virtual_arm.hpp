@@ -11,6 +11,12 @@
 // Integration (eq. 4.2, zero-order hold of q̈ over h):
 //   q_{k+1} = q_k + h q̇_k + h²/2 q̈_k,   q̇_{k+1} = q̇_k + h q̈_k
 // with h = 1 ms (§5.3), i.e. ceil(T / 1 ms) substeps per servo period T: two at the UR5e's 500 Hz.
+// The smooth dynamics terms B2(q) and C(q, q̇) q̇ are held over the servo period (evaluated once,
+// at the period's start, as the law's Γ and A2 are), and only the stiff ones, the kinematics the
+// wall and the stops act through, are re-evaluated at each substep (virtual_arm_kinematics). B2
+// moves by |∂B/∂q| |q̇| h per substep: at the UR5e's 1-2 rad/s of a fast hand move, 1e-3 of B2 per
+// ms, so q̈ of the later substeps is off by that fraction (times C's like change); the double twin
+// bounds what it does to the coupling in closed loop (tests/unit/sim/twins/coupling).
 //
 // Virtual wall (§4.4): the plane x = 0.45 m of the base, normal -x; beyond it the tool point is
 // pushed back by F = -(k δ + b δ̇) along x (pushing only), δ = x - 0.45 m, k = 6000 N/m. The thesis
@@ -77,6 +83,12 @@ struct VirtualContact {
 // data.tau_velocity_Nm, and the contact forces.
 void virtual_arm_prepare(const robot::RobotModel& model, const VirtualArmConfig& cfg,
                          robot::RobotData& data, bool with_jdot, VirtualContact& contact) noexcept;
+
+// At a later substep of the same servo period: the kinematics (forward_kinematics, jacobians) and
+// the contact forces at data.q, data.qd; B2's factor and C q̇ stay those of the last
+// virtual_arm_prepare (held over the period, see above).
+void virtual_arm_kinematics(const robot::RobotModel& model, const VirtualArmConfig& cfg,
+                            robot::RobotData& data, VirtualContact& contact) noexcept;
 
 // The joint-space external torque of a contact: J2ᵀ h_wall + τ_stop.
 void contact_torque(const robot::RobotModel& model, const robot::RobotData& data,

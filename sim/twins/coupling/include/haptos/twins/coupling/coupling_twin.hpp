@@ -40,6 +40,9 @@ struct CouplingParams {
   double wall_stiffness_N_per_m = 6000.0;  // 0: no wall
   double elbow_offset_rad = 0.0;
   double rate_Hz = 500.0;
+  // false: B2 and C2 q̇2 held over a servo period's substeps, as the tool runs
+  // (tools::SubstepDynamics::kHeld); true: renewed at each substep (the exact ZOH of eq. 4.2).
+  bool renew_substep_dynamics = false;
 };
 
 // One arm's terms of eq. 3.34 (see coupling_law.hpp).
