@@ -7,6 +7,14 @@
 //   rnea          g + C q̇ + M q̈ (rigid bodies)
 //   crba          the rigid-body mass matrix (fixed point and twin add the armature diagonal)
 //   minv_v        M⁻¹ v from a computed M: LDLᵀ factor + solve (KDL: its ldl_solver_eigen)
+// minv_v times the same work for all three: M (and v) are computed per state before the timing,
+// and every iteration factors M and solves once; no factor is reused across iterations (KDL's
+// ldl_solver_eigen has no separate solve: it refactors on every call, so factor + solve is the
+// only comparable unit). The fixed point does more inside that unit than the others: it
+// equilibrates M (spd.hpp), checks every pivot against the near-singular floor, and keeps the
+// solution in block floating point; KDL checks nothing (a non-SPD M gives a wrong x silently)
+// and the twin only that each pivot is positive. v is the fixed point's own torque
+// (inverse_dynamics) there and M q̈ in the others: the work does not depend on v's values.
 // States are drawn once (fixed seed) within the joint, velocity and design acceleration ranges and
 // cycled, so every iteration does real work on varying inputs.
 #include <benchmark/benchmark.h>

@@ -12,7 +12,9 @@
 // (relative error <= 2^-32, below the 2^-29 of the solve's mantissas) and every L_ij and every
 // step of both substitutions multiplies by it. A 64-bit division costs tens of cycles on a PC
 // and is a library call on a Cortex-M4; the multiply is one 64x64 -> 128 product on a 64-bit
-// host and two 32x32 -> 64 products elsewhere, with the same result bit for bit. The scaled
+// host and two 32x32 -> 64 products elsewhere, with the same result bit for bit. The
+// reciprocal itself is one hardware division on a 64-bit host and a table-seeded Newton–Raphson
+// without any division on a 32-bit MCU (pivot_reciprocal), again the same bits. The scaled
 // matrix is formed directly in Q60 (an exact shift), the precision the factorisation sums in.
 //
 // A factor may cover only the leading n x n block of its N x N storage (ldlt_factor_leading):
@@ -53,10 +55,95 @@ struct PivotReciprocal {
 
 inline constexpr int kReciprocalBits = 31;  // m > 2^31: 32 significant bits
 
-[[nodiscard]] constexpr PivotReciprocal pivot_reciprocal(std::int32_t d_raw) noexcept {
+// m = round(2^shift / d) = round(2^63 / d_n) for the pivot normalised to d_n = d 2^(32 - bits) in
+// [2^31, 2^32), without a division (a 64-bit one is a library call on a Cortex-M4,
+// __aeabi_uldivmod, a bit-serial loop). Newton–Raphson on y = 1/x,
+// x = d_n 2^-32 in [1/2, 1): y' = y + y (1 - x y) squares the relative error 1 - x y.
+//   start   y0 = 1 / (midpoint of x's interval of width 2^-9, indexed by x's 8 bits after the
+//           leading one), 16 bits in Q15: |1 - x y0| <= 2^-9 + 2^-16;
+//   step 1  y1 in Q31 (32x16 -> 64 products): |1 - x y1| <= 2^-17.6, and y1 <= 1 / x (Newton on
+//           1/x approaches from below after one step, floor rounding keeps it there);
+//   step 2  y2 in Q31 (32x32 -> 64 products, the error word's low 14 bits dropped): within 1.1 of
+//           2^63 / d_n, from below;
+//   then    the remainder r = 2^63 - m d_n (exact in uint64) corrects m upward until
+//           2 r < d_n, i.e. m = round(2^63 / d_n) (no tie exists: 2^64 / d_n is never odd).
+// The result equals the division's bit for bit: ldlt_test checks every seed interval's ends and
+// random pivots of each width, and all 2^31 - 1 pivots were compared once (no difference).
+inline constexpr int kReciprocalTableBits = 8;
+inline constexpr std::size_t kReciprocalTableSize = std::size_t{1} << kReciprocalTableBits;
+inline constexpr int kReciprocalSeedFracBits = 15;  // y0 in Q15: (1, 2) needs 16 bits
+
+[[nodiscard]] consteval std::array<std::uint16_t, kReciprocalTableSize> reciprocal_seeds() {
+  // Interval k is x in [1/2 + k 2^-9, 1/2 + (k + 1) 2^-9): midpoint (2^9 + 2 k + 1) 2^-10, and
+  // y0 = 2^15 / midpoint = 2^25 / (2^9 + 2 k + 1), rounded.
+  constexpr int kMidpointFracBits = kReciprocalTableBits + 2;
+  constexpr std::uint64_t kNumerator = std::uint64_t{1}
+                                       << (kReciprocalSeedFracBits + kMidpointFracBits);
+  std::array<std::uint16_t, kReciprocalTableSize> seeds{};
+  for (std::size_t k = 0; k < kReciprocalTableSize; ++k) {
+    const std::uint64_t midpoint = (kReciprocalTableSize * 2U) + 2U * k + 1U;
+    seeds[k] = static_cast<std::uint16_t>(div_round_mag(kNumerator, midpoint));
+  }
+  return seeds;
+}
+inline constexpr std::array<std::uint16_t, kReciprocalTableSize> kReciprocalSeeds =
+    reciprocal_seeds();
+
+[[nodiscard]] HAPTOS_FX_INLINE constexpr std::uint64_t reciprocal_q63(std::uint32_t d_n) noexcept {
+  constexpr int kWordBits = 32;
+  constexpr int kIndexShift = kWordBits - 1 - kReciprocalTableBits;
+  constexpr int kStep1Bits = kWordBits + kReciprocalSeedFracBits;  // x y0 in Q47
+  constexpr int kStep1Shift = kStep1Bits + kReciprocalSeedFracBits - kReciprocalBits;
+  constexpr int kStep2Bits = kWordBits + kReciprocalBits;  // x y1 in Q63
+  constexpr int kErrorDrop = 14;  // e2 < 2^45.4: e2 >> 14 < 2^32, so y1 (e2 >> 14) < 2^64
+  constexpr int kStep2Shift = kStep2Bits - kErrorDrop;
+  const std::uint64_t x = d_n;
+  const std::uint64_t y0 = kReciprocalSeeds[(d_n >> kIndexShift) & (kReciprocalTableSize - 1U)];
+  // Step 1: e1 = 2^47 - x y0, |e1| < 2^38.2; y0 e1 < 2^54.2 (signed: y0 may lie above 1/x).
+  const auto e1 = static_cast<std::int64_t>((std::uint64_t{1} << kStep1Bits) - x * y0);
+  const std::uint64_t y1 =
+      (y0 << (kReciprocalBits - kReciprocalSeedFracBits)) +
+      static_cast<std::uint64_t>((static_cast<std::int64_t>(y0) * e1) >> kStep1Shift);
+  // Step 2: y1 <= 2^63 / x, so e2 = 2^63 - x y1 >= 0 (x y1 <= 2^63 fits a uint64).
+  const std::uint64_t e2 = (std::uint64_t{1} << kStep2Bits) - x * y1;
+  std::uint64_t m = y1 + ((y1 * (e2 >> kErrorDrop)) >> kStep2Shift);
+  // Correction: m <= 2^63 / x, so r = 2^63 - m x lies in [0, 1.1 x); each step moves m up by
+  // one while 2 r >= x (r may then turn negative, hence signed).
+  auto r = static_cast<std::int64_t>((std::uint64_t{1} << kStep2Bits) - m * x);
+  constexpr int kCorrections = 2;
+  for (int step = 0; step < kCorrections; ++step) {
+    const bool up = 2 * r >= static_cast<std::int64_t>(x);
+    m += up ? 1U : 0U;
+    r -= up ? static_cast<std::int64_t>(x) : 0;
+  }
+  return m;
+}
+
+// The reciprocal of a pivot d_raw >= 1 by the Newton–Raphson above (the MCU's form)...
+[[nodiscard]] constexpr PivotReciprocal pivot_reciprocal_newton(std::int32_t d_raw) noexcept {
+  constexpr int kWordBits = 32;
+  const auto d = static_cast<std::uint32_t>(d_raw);
+  const int bits = static_cast<int>(std::bit_width(d));
+  return PivotReciprocal{reciprocal_q63(d << (kWordBits - bits)), kReciprocalBits + bits};
+}
+
+// ...and by a division, the same m. A 64-bit host divides in hardware faster than the Newton
+// chain runs (robot_bench minv_v on the development PC, an AMD Zen 5, min of 10 interleaved
+// repetitions: with the Newton form the factor and solve took 1.16x as long for the PHANToM's
+// 3x3 and 1.12x / 1.14x for the PUMA's / UR5e's 6x6, while KDL took the same), so the host keeps
+// the division; the 128-bit integer type marks the 64-bit targets here, as in mul_reciprocal.
+[[nodiscard]] constexpr PivotReciprocal pivot_reciprocal_divide(std::int32_t d_raw) noexcept {
   const auto d = static_cast<std::uint64_t>(d_raw);
   const int shift = kReciprocalBits + static_cast<int>(std::bit_width(d));
   return PivotReciprocal{div_round_mag(std::uint64_t{1} << shift, d), shift};
+}
+
+[[nodiscard]] constexpr PivotReciprocal pivot_reciprocal(std::int32_t d_raw) noexcept {
+#if defined(__SIZEOF_INT128__)
+  return pivot_reciprocal_divide(d_raw);
+#else
+  return pivot_reciprocal_newton(d_raw);
+#endif
 }
 
 // round(x / D) for x != INT64_MIN, ties away from zero: round(|x| m 2^-shift) with the sign of x.

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "fx_test_support.hpp"
 #include "haptos/fx/ldlt.hpp"
@@ -73,6 +74,57 @@ TEST_F(FxLdltTest, ReciprocalMultiplyMatchesThePortableSplitAndTheQuotient) {
   }
   std::printf("fx measured: ldlt reciprocal multiply               max error %.3f of its bound\n",
               worst_lsb);
+}
+
+// The MCU's division-free reciprocal (Newton–Raphson from a table, ldlt.hpp) equals the host's
+// division bit for bit (tolerance zero: the self-test compares the MCU's solutions with the host's
+// exactly): at both ends of every seed interval and next to them, at every power of two and its
+// neighbours, at the largest pivot, and at random pivots of every width. (All 2^31 - 1 pivots
+// were compared once, offline: no mismatch.)
+TEST_F(FxLdltTest, NewtonReciprocalEqualsTheDivision) {
+  constexpr int kPivotBits = 31;
+  constexpr std::uint64_t kPivotMax = (std::uint64_t{1} << kPivotBits) - 1U;
+  std::vector<std::uint64_t> pivots;
+  // Seed interval k of the normalised pivot: [2^31 + k 2^23, 2^31 + (k + 1) 2^23), and the same
+  // intervals at every width that resolves them (a pivot of b bits normalises by a left shift of
+  // 32 - b).
+  constexpr int kWordBits = 32;
+  constexpr int kIndexShift = kWordBits - 1 - detail::kReciprocalTableBits;
+  for (int bits = kWordBits - kIndexShift; bits <= kPivotBits; ++bits) {
+    const int down = kWordBits - bits;
+    for (std::uint64_t k = 0; k <= detail::kReciprocalTableSize; ++k) {
+      const std::uint64_t edge = ((std::uint64_t{1} << kPivotBits) + (k << kIndexShift)) >> down;
+      for (const std::uint64_t d : {edge - 1U, edge, edge + 1U}) {
+        pivots.push_back(d);
+      }
+    }
+  }
+  for (int bits = 0; bits <= kPivotBits; ++bits) {
+    const std::uint64_t p = std::uint64_t{1} << bits;
+    for (const std::uint64_t d : {p - 1U, p, p + 1U}) {
+      pivots.push_back(d);
+    }
+  }
+  Rng rng(kSeed + 98);
+  for (int t = 0; t < kSamples; ++t) {
+    const unsigned bits = 1U + static_cast<unsigned>(rng() % kPivotBits);
+    pivots.push_back((std::uint64_t{1} << (bits - 1U)) |
+                     (rng() & ((std::uint64_t{1} << (bits - 1U)) - 1U)));
+  }
+  std::size_t checked = 0;
+  for (const std::uint64_t d : pivots) {
+    if (d == 0 || d > kPivotMax) {
+      continue;
+    }
+    const auto d_raw = static_cast<std::int32_t>(d);
+    const detail::PivotReciprocal newton = detail::pivot_reciprocal_newton(d_raw);
+    const detail::PivotReciprocal divide = detail::pivot_reciprocal_divide(d_raw);
+    ASSERT_EQ(newton.m, divide.m) << "d " << d;
+    ASSERT_EQ(newton.shift, divide.shift) << "d " << d;
+    ++checked;
+  }
+  std::printf("fx measured: ldlt Newton reciprocal                 %zu pivots, 0 differ\n",
+              checked);
 }
 
 // Negation symmetry (ties away from zero) and exact quotients.
