@@ -1,6 +1,7 @@
-// F/T driver: sequence checks, bias, counts -> mN / uN·m (see ft_driver.hpp).
+// F/T driver: sequence checks, averaged bias, counts -> mN / uN·m (see ft_driver.hpp).
 #include "haptos/boards/ft/ft_driver.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 
@@ -10,6 +11,9 @@ namespace {
 constexpr std::int64_t kMilli = 1000;              // mN per N
 constexpr std::int64_t kMicro = 1000000;           // uN·m per N·m
 constexpr std::uint32_t kHalfRange = 0x80000000U;  // sequence differences at or above: behind
+// At most 2^16 records in a tare (65 s at 1 kHz): their int64 sums of int32 counts stay far from
+// overflow (|sum| < 2^47).
+constexpr std::uint32_t kBiasAverageMax_records = 1U << 16U;
 
 // round(counts * scale / den), ties away from zero; saturated to int32.
 std::int32_t scaled(std::int64_t counts, std::int64_t scale, std::uint32_t den, bool& clipped) {
@@ -30,6 +34,39 @@ std::int32_t scaled(std::int64_t counts, std::int64_t scale, std::uint32_t den, 
     return std::numeric_limits<std::int32_t>::min();
   }
   return static_cast<std::int32_t>(q);
+}
+
+// round(sum / n), ties away from zero; |sum| ≤ n · 2^31, so the mean fits an int32 count.
+std::int32_t rounded_mean(std::int64_t sum, std::uint32_t n) {
+  const std::int64_t d = static_cast<std::int64_t>(n);
+  const std::int64_t half = d / 2;
+  return static_cast<std::int32_t>(sum >= 0 ? (sum + half) / d : -((-sum + half) / d));
+}
+
+// One fresh record into a pending tare (ft_request_bias): the first sets the provisional zero,
+// the last of bias_average_records replaces it by the mean.
+void bias_add(const FtConfig& c, FtDriverState& s, const RdtRecord& r) {
+  if (s.bias_records == 0U) {
+    s.bias_force_counts = r.force_counts;
+    s.bias_torque_counts = r.torque_counts;
+    s.bias_sum_counts = {};
+  }
+  for (std::size_t a = 0; a < kFtAxes; ++a) {
+    s.bias_sum_counts[a] += r.force_counts[a];
+    s.bias_sum_counts[a + kFtAxes] += r.torque_counts[a];
+  }
+  ++s.bias_records;
+  const std::uint32_t n =
+      std::clamp<std::uint32_t>(c.bias_average_records, 1U, kBiasAverageMax_records);
+  if (s.bias_records < n) {
+    return;
+  }
+  for (std::size_t a = 0; a < kFtAxes; ++a) {
+    s.bias_force_counts[a] = rounded_mean(s.bias_sum_counts[a], n);
+    s.bias_torque_counts[a] = rounded_mean(s.bias_sum_counts[a + kFtAxes], n);
+  }
+  s.bias_requested = false;
+  s.bias_records = 0;
 }
 
 FtReading reading_of(const FtConfig& c, const FtDriverState& s, wire::FtStatus status) {
@@ -71,6 +108,7 @@ void ft_reset(FtDriverState& s) noexcept {
 
 void ft_request_bias(FtDriverState& s) noexcept {
   s.bias_requested = true;
+  s.bias_records = 0;
 }
 
 FtReading ft_update(const FtConfig& c, FtDriverState& s, const std::uint8_t* rdt,
@@ -95,9 +133,7 @@ FtReading ft_update(const FtConfig& c, FtDriverState& s, const std::uint8_t* rdt
     s.last = r;
     s.stale_run_cycles = 0;
     if (s.bias_requested) {
-      s.bias_force_counts = r.force_counts;
-      s.bias_torque_counts = r.torque_counts;
-      s.bias_requested = false;
+      bias_add(c, s, r);
     }
   } else if (s.stale_run_cycles < std::numeric_limits<std::uint32_t>::max()) {
     ++s.stale_run_cycles;

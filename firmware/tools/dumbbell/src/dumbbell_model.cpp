@@ -27,7 +27,10 @@ using robot::QPos;
 constexpr std::int64_t kMilli = 1'000;
 constexpr std::int64_t kNanoPerUnit = 1'000'000'000;  // g·mm² per kg·m²
 constexpr int kInvFrac = QInvInertia::kFracBits;
-// |M_r⁻¹| entries are kept below 2^30 raw (1024 1/(kg·m²)): half the format, room for rounding.
+// |M_r⁻¹| entries are kept below 2^30 raw (4096 1/(kg·m²)): half the format, room for rounding.
+// (Q18 since session 5: Q20's 1024 refused dumbbells below 81 g, the floor the stability sweep
+// reached; Q18 admits 20 g, below the parameters' 30 g floor, and still resolves the default
+// dumbbell's largest entry, about 7 1/(kg·m²), to 5e-7.)
 constexpr int kInvLimitBits = 30;
 constexpr int kMantissaBits = 31;
 // R / L bound: keeps the rolling coefficients R / L and It R / L inside their Q28 / Q26 formats.
@@ -130,11 +133,11 @@ bool rolling_inverse(const MassProperties& mp, bool free_wheels, fx::Mat<2, 2, Q
   const int width = static_cast<int>(std::bit_width(static_cast<std::uint64_t>(det)));
   const int sd = width > kMantissaBits ? width - kMantissaBits : 0;
   const auto det_m = static_cast<std::int32_t>(fx::detail::round_shift(det, sd));
-  // inv raw = M raw · 2^(48 - sd) / det_m; it stays below 2^30 iff |M| 2^(18 - sd) < det_m.
+  // inv raw = M raw · 2^(46 - sd) / det_m; it stays below 2^30 iff |M| 2^(16 - sd) < det_m.
   constexpr int kShiftBase = 2 * QInertiaKgm2::kFracBits - QInertiaKgm2::kFracBits + kInvFrac;
   const auto fits = [&](std::int32_t num) {
     const std::int64_t mag = num < 0 ? -std::int64_t{num} : num;
-    constexpr int kHeadroom = kShiftBase - kInvLimitBits;  // 18
+    constexpr int kHeadroom = kShiftBase - kInvLimitBits;  // 16
     return sd <= kHeadroom ? (mag << (kHeadroom - sd)) < det_m
                            : mag < (std::int64_t{det_m} << (sd - kHeadroom));
   };

@@ -18,7 +18,7 @@ constexpr double kHalf = 0.5;
 constexpr double kQuarter = 0.25;
 constexpr double kTwelfth = 1.0 / 12.0;
 constexpr double kEntryMax_kg_m2 = 8.0;  // the firmware's Q28 inertia range
-constexpr double kInverseMax = 1024.0;   // the firmware's M_r⁻¹ bound, 1/(kg·m²)
+constexpr double kInverseMax = 4096.0;   // the firmware's M_r⁻¹ bound, 1/(kg·m²)
 
 void require(bool ok, const std::string& field, int value) {
   if (!ok) {
@@ -105,7 +105,7 @@ Params params_from_wire(const DumbbellWire& w) {
     require(1.0 / p.Mr_inv(0, 0) < kEntryMax_kg_m2, "rolling mass of wheel_radius_mm",
             w.wheel_radius_mm);
   }
-  // The firmware holds M_r⁻¹ in Q20 below 2^30 raw (1024 1/(kg·m²)).
+  // The firmware holds M_r⁻¹ in Q18 below 2^30 raw (4096 1/(kg·m²)).
   require(p.Mr_inv.cwiseAbs().maxCoeff() < kInverseMax, "rolling inverse mass of wheel_radius_mm",
           w.wheel_radius_mm);
   return p;

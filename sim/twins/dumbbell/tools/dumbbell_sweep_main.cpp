@@ -16,8 +16,9 @@
 // motion dying out — the peak handle speed over the last 0.5 s of the 3 s run below half of the
 // peak over the first 0.5 s after the step. The dumbbell's masses (shaft and both wheels, its
 // geometry fixed, so It and I1 scale with them) are bisected on a log scale between 10 kg and 30 g
-// (the parameters' floor; with this geometry the model refuses masses below 81 g, whose locked
-// rolling M_r⁻¹ leaves its 1024 1/(kg·m²), so a result of 0.0814 kg is that format floor); the table gives the smallest stable total mass with its transverse
+// (the parameters' floor; with this geometry the model refuses masses below 20 g, whose locked
+// rolling M_r⁻¹ leaves its 4096 1/(kg·m²), so the floor is the parameters'); the table gives the
+// smallest stable total mass with its transverse
 // inertia It, per rate, tracking bandwidth (the coupling: tracking_mHz) and integrator substeps.
 //
 //   haptos-dumbbell-sweep [--rate 1000,4000] [--tracking-mHz 6000,12000] [--substeps 1,4]
@@ -79,6 +80,12 @@ constexpr double kQ0_rad[6] = {0.266, 0.906, -3.447, 0.320, 0.994, 0.0};
 
 enum class Test { kTranslation, kRotation };
 
+// A part's mass in the parameter's grams, at least its floor (kMassMin_g): the runs and the
+// inertia reported for them use the same masses.
+std::int32_t grams(double kg) {
+  return std::max(tdb::kMassMin_g, static_cast<std::int32_t>(std::lround(kg * kGramsPerKg)));
+}
+
 struct Config {
   std::uint32_t rate_Hz = 1000;
   std::int32_t tracking_mHz = tdb::kTrackingDefault_mHz;
@@ -102,9 +109,6 @@ Outcome run(const haptos::model::RobotModelD& twin, const Config& cfg, Test test
 
   rt::ToolState state;
   rt::reset_tool_state(tdb::kDumbbellTool, state);
-  const auto grams = [](double kg) {
-    return std::max(tdb::kMassMin_g, static_cast<std::int32_t>(std::lround(kg * kGramsPerKg)));
-  };
   // Locked wheels first: every setting is checked as a whole set (dumbbell_wire_ok), and with
   // free wheels a light wheel's rolling M_r⁻¹ leaves its format (below 0.2 kg of total mass),
   // which refused the masses of the locked-wheel runs before they were tried.
@@ -260,10 +264,8 @@ double transverse_inertia(double m_kg) {
   }
   haptos::runtime::ToolState state;
   haptos::runtime::reset_tool_state(tdb::kDumbbellTool, state);
-  state.params[tdb::kParamShaftMass_g - 1U] =
-      static_cast<std::int32_t>(std::lround(kShaftShare * m_kg * kGramsPerKg));
-  state.params[tdb::kParamWheelMass_g - 1U] =
-      static_cast<std::int32_t>(std::lround(kWheelShare * m_kg * kGramsPerKg));
+  state.params[tdb::kParamShaftMass_g - 1U] = grams(kShaftShare * m_kg);
+  state.params[tdb::kParamWheelMass_g - 1U] = grams(kWheelShare * m_kg);
   state.params[tdb::kParamWheelsFree - 1U] = 0;  // as the runs: wheels locked
   return haptos::twins::dumbbell::params_from_wire(tdb::dumbbell_wire(state.params)).It;
 }

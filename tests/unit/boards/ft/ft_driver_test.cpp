@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <random>
 
 namespace haptos::boards::ft {
 namespace {
@@ -69,12 +71,59 @@ TEST(FtDriver, OverflowingScaleReportsSaturated) {
 
 TEST(FtDriver, BiasZeroesTheNextFreshRecord) {
   Feed f;
+  f.config.bias_average_records = 1;
   ft_request_bias(f.state);
   EXPECT_EQ(f.push(record(1, 5000000, 300)).force_sensor_mN[0], 0);
   const FtReading r = f.push(record(2, 5001000, 310));
   EXPECT_EQ(r.force_sensor_mN[0], 1);
   EXPECT_EQ(r.force_sensor_mN[2], 2);
   EXPECT_EQ(r.torque_sensor_uNm[2], 10);
+}
+
+// The tare is the mean of bias_average_records fresh records (here 4: 1000, 2000, 3000, 6000
+// counts, mean 3000 = 3 mN); until the 4th the first record is the zero. Duplicates do not count.
+TEST(FtDriver, BiasIsTheMeanOfTheConfiguredRecords) {
+  Feed f;
+  f.config.bias_average_records = 4;
+  ft_request_bias(f.state);
+  EXPECT_EQ(f.push(record(1, 1000, 10)).force_sensor_mN[0], 0);
+  EXPECT_EQ(f.push(record(2, 2000, 20)).force_sensor_mN[0], 1) << "provisional zero: record 1";
+  EXPECT_FALSE(f.push(record(2, 9000000, 0)).fresh) << "a duplicate is not averaged";
+  EXPECT_EQ(f.push(record(3, 3000, 30)).force_sensor_mN[0], 2);
+  const FtReading done = f.push(record(4, 6000, 61));
+  EXPECT_EQ(done.force_sensor_mN[0], 3) << "6000 - mean 3000 counts";
+  EXPECT_EQ(done.force_sensor_mN[2], 6);
+  EXPECT_EQ(done.torque_sensor_uNm[2], 31) << "61 - round(121 / 4) = 61 - 30";
+  EXPECT_FALSE(f.state.bias_requested);
+  EXPECT_EQ(f.push(record(5, 3000, 30)).force_sensor_mN[0], 0);
+}
+
+// With the sensor's white noise (σ 1/16 N = 62 500 counts, the sim ATI's default) the default
+// 64-record tare leaves σ/8 = 7.8 mN per axis: over 200 tares the offsets' RMS lies within 20 %
+// of it (the RMS of 200 normal samples is within ±10 % of σ at 2.8 standard errors), while a
+// one-record tare leaves σ itself, 62.5 mN.
+TEST(FtDriver, AveragedTareLeavesNoiseOverRootN) {
+  constexpr double kSigma_counts = 62500.0;
+  constexpr int kTares = 200;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, kSigma_counts);
+  for (const std::uint32_t n : {1U, kDefaultBiasAverage_records}) {
+    double sum_sq_mN2 = 0.0;
+    std::uint32_t seq = 0;
+    for (int t = 0; t < kTares; ++t) {
+      Feed f;
+      f.config.bias_average_records = n;
+      ft_request_bias(f.state);
+      for (std::uint32_t k = 0; k < n; ++k) {
+        f.push(record(++seq, static_cast<std::int32_t>(std::lround(noise(rng))), 0));
+      }
+      const double offset_mN = -f.push(record(++seq, 0, 0)).force_sensor_mN[0];
+      sum_sq_mN2 += offset_mN * offset_mN;
+    }
+    const double rms_mN = std::sqrt(sum_sq_mN2 / kTares);
+    const double expected_mN = kSigma_counts / 1000.0 / std::sqrt(static_cast<double>(n));
+    EXPECT_NEAR(rms_mN, expected_mN, 0.2 * expected_mN) << n << " records";
+  }
 }
 
 TEST(FtDriver, GapsAreCountedAndDuplicatesDropped) {

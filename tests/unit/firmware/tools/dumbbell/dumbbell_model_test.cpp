@@ -76,7 +76,7 @@ TEST(DumbbellModel, WireChecks) {
   bad.wheel_radius_mm = 300;  // R > 2 L with L = 100
   bad.shaft_length_mm = 100;
   EXPECT_FALSE(dumbbell_wire_ok(bad));
-  bad = w;  // 30 g on 30 mm wheels: M_r ≈ 1.2e-5 kg·m², its inverse beyond ±1024
+  bad = w;  // 30 g on 30 mm wheels: M_r ≈ 1.2e-5 kg·m², its inverse beyond ±4096
   bad.shaft_mass_g = kMassMin_g;
   bad.wheel1_mass_g = kMassMin_g;
   bad.wheel2_mass_g = kMassMin_g;
@@ -85,6 +85,29 @@ TEST(DumbbellModel, WireChecks) {
   EXPECT_FALSE(dumbbell_wire_ok(bad));
   bad.wheels_free = 0;
   EXPECT_FALSE(dumbbell_wire_ok(bad));
+}
+
+// The lightest dumbbell of the default geometry (every part at the 10 g floor, wheels locked: the
+// stability sweep's floor) fits QInvInertia since it is Q18: M_r = m0 r²/2 + 2 mw R²/2 + m R²
+// (r 20 mm, R 100 mm, m 30 g) = 2e-6 + 1e-4 + 3e-4 = 4.02e-4 kg·m², its inverse 2487.6 1/(kg·m²),
+// beyond Q20's 1024. Tolerance: M_r is exact in g·mm² (Q28 rounding 3.7e-9 kg·m², 9e-6 relative) plus the
+// division's half LSB of Q18 (1.9e-6): 0.03 1/(kg·m²).
+TEST(DumbbellModel, LightestLockedDumbbellFitsTheInverseFormat) {
+  DumbbellWire w;
+  w.shaft_mass_g = kMassMin_g;
+  w.wheel1_mass_g = kMassMin_g;
+  w.wheel2_mass_g = kMassMin_g;
+  w.wheels_free = 0;
+  ASSERT_TRUE(dumbbell_wire_ok(w));
+  const DumbbellParams p = dumbbell_params(w);
+  constexpr double kShaftR_m = 0.02;
+  constexpr double kWheelR_m = 0.1;
+  constexpr double kPart_kg = 0.01;
+  const double Mr_kg_m2 = kPart_kg * kShaftR_m * kShaftR_m / 2.0 +
+                          2.0 * kPart_kg * kWheelR_m * kWheelR_m / 2.0 +
+                          3.0 * kPart_kg * kWheelR_m * kWheelR_m;
+  EXPECT_NEAR(p.Mr_inv(0, 0).to_double(), 1.0 / Mr_kg_m2, 0.03);
+  EXPECT_GT(p.Mr_inv(0, 0).to_double(), 1024.0) << "refused by the Q20 format before session 5";
 }
 
 // Force-free flight over 10 s: T is invariant under the splitting; in fixed point it moves only by

@@ -21,16 +21,26 @@ namespace haptos::boards::ft {
 inline constexpr std::uint32_t kDefaultCountsPerN = 1000000;
 inline constexpr std::uint32_t kDefaultCountsPerNm = 1000000;
 inline constexpr std::uint32_t kDefaultStaleLimit_cycles = 10;
+// Fresh records averaged into a tare. One record carries one sample of the transducer's white
+// noise (σ 1/16 N and 1/1333 N·m per axis for the Delta-class sensor, sim/devices/ati), and a tare
+// taken from it subtracts that one sample from every later reading as a constant offset: issue 6's
+// dumbbell-roll measured (-123, -64, -9) mN and (0.68, 0.45, -0.52) mN·m at rest, 2.0, 1.0, 0.1 σ
+// and 0.9, 0.6, 0.7 σ. The mean of n records leaves σ/√n: 64 records (64 ms at 1 kHz, over before
+// a scenario arms at 0.1 s) leave 7.8 mN and 0.09 mN·m.
+inline constexpr std::uint32_t kDefaultBiasAverage_records = 64;
 
 struct FtConfig {
   std::uint32_t counts_per_N = kDefaultCountsPerN;    // cfgcpf, with scfgfu = N
   std::uint32_t counts_per_Nm = kDefaultCountsPerNm;  // cfgcpt, with scfgtu = N·m
   std::uint32_t stale_limit_cycles = kDefaultStaleLimit_cycles;
+  std::uint32_t bias_average_records = kDefaultBiasAverage_records;  // clamped to 1 .. 65536
 };
 
 struct FtDriverState {
   bool have_record = false;
-  bool bias_requested = false;  // the next fresh record becomes the bias
+  bool bias_requested = false;  // a tare is being averaged over the next fresh records
+  std::uint32_t bias_records = 0;  // fresh records summed into the tare so far
+  std::array<std::int64_t, 2 * kFtAxes> bias_sum_counts{};  // Fx Fy Fz Tx Ty Tz
   std::uint32_t last_rdt_sequence = 0;
   std::uint32_t lost_records = 0;   // sum of sequence gaps
   std::uint32_t stale_records = 0;  // duplicates / reordered records dropped
@@ -49,7 +59,9 @@ struct FtReading {
 
 // Forget everything (bias included): the sensor is absent until the next record.
 void ft_reset(FtDriverState& s) noexcept;
-// Tare: the next fresh record is taken as the zero of every channel.
+// Tare: the mean of the next bias_average_records fresh records becomes the zero of every channel
+// (rounded to the nearest count). Until the mean is complete the first of them is the zero, so the
+// readings start at zero at once and then step by the mean's correction (a few σ/√n).
 void ft_request_bias(FtDriverState& s) noexcept;
 
 // One cycle with a record (bytes as received). Bytes that do not form a record give kFault.

@@ -46,7 +46,7 @@ struct TrcBoardConfig {
   std::uint32_t rate_Hz = kDefaultRate_Hz;
   std::uint32_t power_on_timeout_cycles = kDefaultPowerOnTimeout_cycles;
   std::uint32_t kick_stuck_limit_cycles = kDefaultKickStuckLimit_cycles;
-  bool ft_bias_on_open = true;  // tare the F/T sensor with the first record after open()
+  bool ft_bias_on_open = true;  // tare the F/T sensor at open() (the mean of ft.bias_average_records)
   ft::FtConfig ft{};
 };
 

@@ -82,7 +82,7 @@ using QMassKg = fx::Q<24>;       // kg
 using QInertiaKgm2 = fx::Q<28>;  // kg·m²
 using QMomentum = fx::Q<26>;     // kg·m²/s and kg·m/s: ±32, 1.5e-8
 using QImpulse = fx::Q<28>;      // N·s and N·m·s over one step: ±8, 3.7e-9
-using QInvInertia = fx::Q<20>;   // 1/(kg·m²): the rolling mass matrix's inverse, ±2048
+using QInvInertia = fx::Q<18>;   // 1/(kg·m²): the rolling mass matrix's inverse, ±8192, 3.8e-6
 using QAccel = robot::QAcc;      // m/s², rad/s²
 using safety::QForceN;
 using safety::QMomentNm;
