@@ -25,6 +25,10 @@ IoResult PhantomBoard::open() noexcept {
   opened_ = true;
   calibrated_ = false;
   thermal_ = ThermalState{};
+  static constexpr QTemperatureK kRiseMax_K = QTemperatureK::from_double(kWindingRiseMax_K);
+  const QTemperatureK warm_K = fx::mul<QTemperatureK>(config_.thermal_theta0, kRiseMax_K);
+  thermal_.winding_K.fill(warm_K);
+  thermal_.housing_K.fill(warm_K);
   if (port_.begin_cycle() != IoResult::kOk) {
     error_ = "phantom: card did not answer after open";
     return IoResult::kError;

@@ -216,16 +216,29 @@ void ur5e_geometry(runtime::ServoModel& m) {
 // onset and a 5-10 kHz texture's edges off; the PHANToM's cable drive has no gearbox to spare).
 constexpr double kPhantomReach_m = tools::phantom::kL1_m + tools::phantom::kL2_m;
 constexpr double kPhantomTorqueRiseTime_s = 0.01;
+// The clip above is the vendor's force clamping (HD_MAX_FORCE_CLAMPING): a hand pressing harder
+// than the device pushes back is clipped, not a fault. A tool asking a joint for more than twice
+// its clip is an overload (HD_EXCEEDED_MAX_FORCE, devices.md §1.5): no contact the device renders
+// at its 1000 N/m needs it held, so it is a runaway command, latched as kDeviceOverload once held
+// longer than the torque's rise time (an impact's spike lasts less and is clipped anyway).
+constexpr double kPhantomOverloadFactor = 2.0;
 
 void phantom_limits(runtime::ServoModel& m) {
   static constexpr QTorque kForceTorque =
       QTorque::from_double(tools::phantom::kPhantomMaxForce_N * kPhantomReach_m);
   static constexpr fx::Q<16> kRiseTime = fx::Q<16>::from_double(kPhantomTorqueRiseTime_s);
+  static constexpr fx::Q<16> kOverload = fx::Q<16>::from_double(kPhantomOverloadFactor);
   for (std::size_t j = 0; j < tools::phantom::kPhantomJoints; ++j) {
     safety::JointLimits& l = m.limits.joints[j];
     l.tau_max_Nm = fx::min(l.tau_max_Nm, kForceTorque);
     l.tau_rate_max_Nm_per_s = fx::div<QTorqueRate>(l.tau_max_Nm, kRiseTime);
+    l.tau_overload_Nm = fx::mul<QTorque>(l.tau_max_Nm, kOverload);
   }
+  static constexpr std::uint32_t kNsPerRise =
+      static_cast<std::uint32_t>(kPhantomTorqueRiseTime_s * kNsPerS);
+  m.limits.overload_cycles_max = m.limits.period_ns == 0U ? 0U : kNsPerRise / m.limits.period_ns;
+  // Docking the stylus while the torque is on returns to idle (safety_limits.hpp).
+  m.limits.inkwell_idles = true;
 }
 
 }  // namespace

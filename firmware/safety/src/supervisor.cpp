@@ -34,7 +34,35 @@ bool deadman_held(const SupervisorInput& in) { return (in.din & wire::kDinDeadma
 
 bool torque_state(SafetyState s) { return s == SafetyState::kArmed || s == SafetyState::kActive; }
 
-void handle_request(SupervisorData& data, const SupervisorInput& in) {
+bool docked(const SafetyLimits& limits, const SupervisorInput& in) {
+  return limits.inkwell_idles && (in.din & wire::kDinInkwellClosed) != 0U;
+}
+
+// The device's own force limit (JointLimits::tau_overload_Nm): the tool's command, before any
+// saturation, on the joints that check it, past the limit for more than overload_cycles_max
+// consecutive cycles. The values name the first joint over the limit in the tripping cycle.
+void check_overload(const SafetyLimits& limits, SupervisorData& data, const SupervisorInput& in,
+                    const JointArray<QTorque>& tau_tool_Nm) {
+  std::size_t over = kMaxJoints;
+  for (std::size_t j = 0; j < kMaxJoints; ++j) {
+    if (j >= limits.n_joints) {
+      break;
+    }
+    const QTorque limit = limits.joints[j].tau_overload_Nm;
+    if (over == kMaxJoints && limit > QTorque::zero() && fx::abs(tau_tool_Nm[j]) > limit) {
+      over = j;
+    }
+  }
+  data.overload_cycles = over == kMaxJoints ? 0U : data.overload_cycles + 1U;
+  if (data.overload_cycles > limits.overload_cycles_max) {
+    detail::trip(data, in.cycle, FaultCode::kDeviceOverload,
+                 {{static_cast<std::int32_t>(over), WireUnit::none},
+                  {to_micro(tau_tool_Nm[over]), WireUnit::uNm},
+                  {to_micro(limits.joints[over].tau_overload_Nm), WireUnit::uNm}});
+  }
+}
+
+void handle_request(const SafetyLimits& limits, SupervisorData& data, const SupervisorInput& in) {
   const Request request = data.pending;
   data.pending = Request::kNone;
   switch (request) {
@@ -62,7 +90,8 @@ void handle_request(SupervisorData& data, const SupervisorInput& in) {
       return;
     }
     case Request::kArm:
-      if (data.state == SafetyState::kIdle && deadman_held(in) && !data.latched.any()) {
+      if (data.state == SafetyState::kIdle && deadman_held(in) && !data.latched.any() &&
+          !docked(limits, in)) {
         enter(data, in.cycle, SafetyState::kArmed);
       }
       return;
@@ -85,6 +114,11 @@ void transition(const SafetyLimits& limits, SupervisorData& data, const Supervis
   }
   if (torque_state(data.state) && !deadman_held(in)) {
     log_info(data, in.cycle, InfoCode::kDeadmanReleased, {});
+    enter(data, in.cycle, SafetyState::kIdle);
+    return;
+  }
+  if (torque_state(data.state) && docked(limits, in)) {
+    log_info(data, in.cycle, InfoCode::kInkwellDocked, {});
     enter(data, in.cycle, SafetyState::kIdle);
     return;
   }
@@ -131,9 +165,14 @@ void supervisor_request(SupervisorData& data, Request request, std::uint32_t res
 
 void supervisor_step(const SafetyLimits& limits, SupervisorData& data, const SupervisorInput& in,
                      const JointArray<QTorque>& tau_tool_Nm, wire::CommandFrame& cmd) noexcept {
-  handle_request(data, in);
+  handle_request(limits, data, in);
   // The estimator's and the tool's flags: the command path up to here.
   detail::run_checks(limits, data, in, fx::sticky());
+  if (torque_state(data.state)) {
+    check_overload(limits, data, in, tau_tool_Nm);
+  } else {
+    data.overload_cycles = 0;
+  }
   transition(limits, data, in);
 
   JointArray<QTorque> tau{};

@@ -56,6 +56,7 @@ constexpr std::array<std::pair<FaultCode, const char*>, safety::kFaultCodeLast> 
     {FaultCode::kBoardFault, "board_fault"},
     {FaultCode::kBoardWatchdog, "board_watchdog"},
     {FaultCode::kEstop, "estop"},
+    {FaultCode::kDeviceOverload, "device_overload"},
 }};
 
 

@@ -14,7 +14,12 @@
 //   roughness_error_percent     |Σ|f_T| / Σ μ·load·|Ẋ_t| − 1| over the cycles sliding faster than
 //                               5 mm/s (words 8, 7; Ẋ_t the plant tip's speed in the tangent
 //                               plane; μ the preset's or mu_ppm) — 003 eq. 13's proportionality  <=
+//   roughness_split_s           (input) the roughness check twice, before and after this time
+//                               (two loads in one run), each phase within the bound
+//   motor_theta0, thermal_limiting, fault_code, thermal_derate_max, dock_idle: the device's
+//                               faults and limits (checks_phantom.hpp)
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <string>
@@ -64,6 +69,7 @@ tw::ObjectD object_of(const scenario::Scenario& s) {
   o.m_kg = contact_param(s, tp::kParamMass_mg) * kMicro;
   o.b_N_s_per_m = contact_param(s, tp::kParamDamping_mN_s_per_m) * kMilli;
   o.k_N_per_m = contact_param(s, tp::kParamStiffness_N_per_m);
+  o.lead_s = 0.5 / static_cast<double>(s.run.rate_Hz);  // the firmware's hold lead, T / 2
   return o;
 }
 
@@ -135,8 +141,10 @@ void check_contact(const scenario::Scenario& s, const RunTrace& trace,
   const auto lambda_limit = scenario::tool_expect(s, "lambda_twin_max_mN");
   const auto rough_limit = scenario::tool_expect(s, "roughness_error_percent");
   double lambda_worst = 0.0;
-  double f_t_sum = 0.0, model_sum = 0.0;
-  std::size_t n_slide = 0;
+  // roughness_split_s: the sums before and after it, each phase its own check.
+  const auto split_s = scenario::tool_expect(s, "roughness_split_s");
+  std::array<double, 2> f_t_sum{}, model_sum{}, load_sum{};
+  std::array<std::size_t, 2> n_slide{};
   const double mu_ppm = contact_param(s, tp::kParamMu_ppm);
   const auto preset = static_cast<std::size_t>(contact_param(s, tp::kParamSurfacePreset));
   const tp::SurfacePreset& table = tp::kSurfacePresets[std::min(preset, tp::kSurfacePresetCount - 1)];
@@ -155,19 +163,28 @@ void check_contact(const scenario::Scenario& s, const RunTrace& trace,
     const Eigen::Vector3d v = eig(st.v_handle_m_per_s);
     const Eigen::Vector3d v_t = v - e.n_base * e.n_base.dot(v);
     if (rough_limit && v_t.norm() > kSlideMin_m_per_s) {
-      f_t_sum += tm.tool_state[tp::kContactTangential_uN] * kMicro;
-      ++n_slide;
-      model_sum += mu * tm.tool_state[tp::kContactLoad_mN] * kMilli * v_t.norm();
+      const std::size_t ph = split_s && st.t_s >= *split_s ? 1 : 0;
+      f_t_sum[ph] += tm.tool_state[tp::kContactTangential_uN] * kMicro;
+      ++n_slide[ph];
+      load_sum[ph] += tm.tool_state[tp::kContactLoad_mN] * kMilli;
+      model_sum[ph] += mu * tm.tool_state[tp::kContactLoad_mN] * kMilli * v_t.norm();
     }
   }
   if (lambda_limit) {
     out.push_back(bound("phantom_lambda_vs_twin", lambda_worst / kMilli, *lambda_limit, "mN"));
   }
-  if (rough_limit) {
-    const double err = model_sum > 0.0 ? std::abs(f_t_sum / model_sum - 1.0) * kPercent : kPercent;
-    CheckResult r = bound("phantom_roughness_mu_load_speed", err, *rough_limit, "%");
-    r.detail += " (sum |f_T| " + std::to_string(f_t_sum) + " N, sum mu load |v_t| " +
-                std::to_string(model_sum) + " N over " + std::to_string(n_slide) + " cycles)";
+  for (std::size_t ph = 0; rough_limit && ph < (split_s ? 2U : 1U); ++ph) {
+    const double err = model_sum[ph] > 0.0 ? std::abs(f_t_sum[ph] / model_sum[ph] - 1.0) * kPercent
+                                           : kPercent;
+    const std::string name = split_s ? "phantom_roughness_phase" + std::to_string(ph + 1)
+                                     : std::string("phantom_roughness_mu_load_speed");
+    CheckResult r = bound(name, err, *rough_limit, "%");
+    const double n = static_cast<double>(std::max<std::size_t>(n_slide[ph], 1));
+    r.detail += " (sum |f_T| " + std::to_string(f_t_sum[ph]) + " N, sum mu load |v_t| " +
+                std::to_string(model_sum[ph]) + " N over " + std::to_string(n_slide[ph]) +
+                " cycles; mean |f_T| " + std::to_string(f_t_sum[ph] / n * 1e3) + " mN, mean load " +
+                std::to_string(load_sum[ph] / n) + " N, mu " + std::to_string(mu) + ")";
+    r.pass = r.pass && n_slide[ph] > 0;
     out.push_back(r);
   }
   if (const auto limit = scenario::tool_expect(s, "texture_peak_error_percent")) {
@@ -183,6 +200,7 @@ void check_contact(const scenario::Scenario& s, const RunTrace& trace,
     r.detail += " (peak " + std::to_string(peak) + " Hz, texture f " + std::to_string(f_Hz) + " Hz)";
     out.push_back(r);
   }
+  check_device_faults(s, trace, out);
   const auto omega_limit = scenario::tool_expect(s, "omega_error_percent");
   const auto zeta_limit = scenario::tool_expect(s, "zeta_error_percent");
   if (omega_limit || zeta_limit) {
@@ -222,7 +240,8 @@ ToolChecker phantom_contact_checker() {
   return {"phantom-contact",
           {"phi_max_um", "phi_drift_um", "phase_changes_max", "lambda_twin_max_mN", "release_s",
            "omega_error_percent", "zeta_error_percent", "texture_peak_error_percent",
-           "roughness_error_percent"},
+           "roughness_error_percent", "roughness_split_s", kDeviceFaultKeys[0], kDeviceFaultKeys[1],
+           kDeviceFaultKeys[2], kDeviceFaultKeys[3], kDeviceFaultKeys[4]},
           &check_contact};
 }
 

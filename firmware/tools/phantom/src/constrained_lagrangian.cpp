@@ -43,8 +43,10 @@ ContactForce constrained_lagrangian(const robot::RobotModel& model, const robot:
   if (obj.kind == ObjectKind::kDynamic) {
     const QGainPerS b_over_m = fx::div<QGainPerS>(obj.b_N_s_per_m, obj.m_kg);
     const QGainPerS2 k_over_m = fx::div<QGainPerS2>(obj.k_N_per_m, obj.m_kg);
+    const robot::QPos phi_held_m =
+        e.phi_m + fx::mul<robot::QPos>(e.phi_dot_m_per_s, obj.lead_s);
     const QPhiAcc object =
-        -(fx::mul<QPhiAcc>(b_over_m, e.phi_dot_m_per_s) + fx::mul<QPhiAcc>(k_over_m, e.phi_m));
+        -(fx::mul<QPhiAcc>(b_over_m, e.phi_dot_m_per_s) + fx::mul<QPhiAcc>(k_over_m, phi_held_m));
     lambda = fx::mul<QForce>(out.m_normal_kg, object + device);
   } else {
     const QForce object = -(fx::mul<QForce>(obj.b_N_s_per_m, e.phi_dot_m_per_s) +

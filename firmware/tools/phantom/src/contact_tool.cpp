@@ -69,8 +69,12 @@ ConstraintParams constraint_params(const Params& p) {
   return c;
 }
 
-ObjectParams object_params(const Params& p) {
+ObjectParams object_params(const Params& p, std::uint32_t rate_Hz) {
   ObjectParams o;
+  // T / 2 = 1 / (2 rate), s (constrained_lagrangian.hpp: the hold's lead).
+  o.lead_s = fx::div<QLead>(
+      fx::Q<0>::from_raw(1),
+      fx::Q<0>::from_raw(static_cast<std::int32_t>(2U * (rate_Hz == 0U ? 1U : rate_Hz))));
   o.kind = static_cast<ObjectKind>(p[kObjectIndex]);
   o.m_kg = safety::from_wire<QObjectMass>(p[kMassIndex], safety::kMicroPerUnit);
   o.b_N_s_per_m = safety::from_wire<QObjectGain>(p[kDampingIndex], safety::kMilliPerUnit);
@@ -147,7 +151,7 @@ void contact_tool_step(const ToolInput& in, ToolState& state,
     robot::crba(*in.robot, rd);
     factored = robot::mass_factor(*in.robot, rd) == fx::SolveStatus::kOk;
     robot::velocity_torque(*in.robot, rd);
-    const ObjectParams obj = object_params(p);
+    const ObjectParams obj = object_params(p, in.rate_Hz);
     const ContactForce cf = constrained_lagrangian(*in.robot, rd, e, obj);
     if (factored && cf.ok) {
       const SurfaceTorque st = surface_torque(surface, mem.surface, e, rd, cf.lambda_N);

@@ -2,9 +2,18 @@
 
 #include "haptos/fx/accum.hpp"
 #include "haptos/fx/sqrt.hpp"
+#include "haptos/robot/crba.hpp"
+#include "haptos/robot/inverse_dynamics.hpp"
+#include "haptos/robot/jacobian_dot.hpp"
+#include "haptos/robot/mass_inverse.hpp"
 #include "haptos/safety/wire_units.hpp"
 #include "haptos/tools/phantom/circle_path.hpp"
+#include "haptos/tools/phantom/compensation.hpp"
+#include "haptos/tools/phantom/constrained_lagrangian.hpp"
 #include "haptos/tools/phantom/constraint.hpp"
+#include "haptos/tools/phantom/force_position.hpp"
+#include "haptos/tools/phantom/handicap.hpp"
+#include "haptos/tools/phantom/stroke_path.hpp"
 #include "haptos/tools/phantom/tip_velocity.hpp"
 
 namespace haptos::tools::phantom {
@@ -27,14 +36,18 @@ constexpr std::size_t kModeIndex = 15;
 constexpr std::int64_t kMilli = 1'000;
 constexpr std::uint32_t kNsPerS = 1'000'000'000;
 
-using robot::QForce;
 using QGain = fx::Q<16>;      // N·m/rad, N·m·s/rad, N·m/s, N/m, 1/s
 using QSliding = fx::Q<24>;   // S_q, S_d: rad/s
 using QIntegral = fx::Q<24>;  // ∫ sat dt: s
 using QTurns = fx::Q<30>;
 using QUnitF = fx::Q<30>;
+using safety::QFraction;
 constexpr QSliding kBoundary = QSliding::from_double(kSlidingBoundary_rad_per_s);
 constexpr QIntegral kIntegralMax = QIntegral::from_double(kIntegralMax_s);
+constexpr QPos kSeedY0 = QPos::from_double(kCircleY0_m);
+constexpr QPos kEpsilon = QPos::from_double(kGuidanceEpsilon_m);
+constexpr QForceGain kForceP = QForceGain::from_double(kGuidanceForceP);
+constexpr QForceGain kForceI = QForceGain::from_double(kGuidanceForceI_per_s);
 
 struct GuidanceMemory {
   VelocityFilter velocity;
@@ -42,7 +55,12 @@ struct GuidanceMemory {
   JointArray<QSliding> S_d;
   JointArray<QIntegral> integral_s;
   QTurns phase;
-  runtime::QFraction decay_alpha;
+  QFraction decay_alpha;
+  QFraction score_alpha;
+  HandicapScore score;
+  QImpulse dF_N_s;
+  std::int32_t contact_phase;
+  std::uint32_t phase_changes;
   std::uint32_t steps;
   bool started;
 };
@@ -59,6 +77,10 @@ QUnitF saturated_ratio(QSliding s) {
     return -QUnitF::one();
   }
   return fx::div<QUnitF>(s, kBoundary);
+}
+
+bool on_plane(std::int32_t mode) {
+  return mode == kGuidanceModePlaneCircle || mode == kGuidanceModeStroke;
 }
 
 // Nearest point of the circle (centre c, radius r, in the plane z = c_z) to p, and p's offset
@@ -80,49 +102,27 @@ fx::Vec<3, QPos> path_offset(const fx::Vec<3, QPos>& p, QPos radius) {
   return e;
 }
 
-}  // namespace
-
-void guidance_tool_step(const ToolInput& in, ToolState& state,
-                        JointArray<QTorque>& tau_Nm) noexcept {
-  state.words = {};
-  if (in.robot == nullptr || in.robot_data == nullptr || in.robot->n_joints != kPhantomJoints) {
-    return;
+// The teacher's pen at the current phase.
+PenPoint teacher_pen(std::int32_t mode, QPos radius, QTurns phase) {
+  if (mode == kGuidanceModeStroke) {
+    return stroke_pen(phase);
   }
-  GuidanceMemory& mem = runtime::tool_memory<GuidanceMemory>(state);
+  return circle_pen(radius, phase);
+}
+
+// Eq. 15's sliding PID per joint (scaled by H), updating S_d and the integral.
+JointArray<QTorque> sliding_pid(const ToolInput& in, GuidanceMemory& mem, const ToolState& state,
+                                const JointArray<QJointPos>& q_d, QFraction H,
+                                std::uint32_t rate, std::array<std::int32_t, kPhantomJoints>& dq_urad) {
   const auto& p = state.params;
-  const std::uint32_t rate = in.rate_Hz == 0U ? 1U : in.rate_Hz;
-  update_velocity(in, mem.velocity);
-
-  // The teacher: the circle's phase advances T / period per cycle for the duration.
-  const std::int64_t duration_steps = std::int64_t{p[kDurationIndex]} * rate / kMilli;
-  if (mem.started && std::int64_t{mem.steps} < duration_steps) {
-    mem.phase =
-        mem.phase +
-        fx::div<QTurns>(fx::Q<0>::from_raw(static_cast<std::int32_t>(kMilli)),
-                        fx::Q<0>::from_raw(p[kPeriodIndex] * static_cast<std::int32_t>(rate)));
-    mem.phase = mem.phase >= QTurns::one() ? mem.phase - QTurns::one() : mem.phase;
-    ++mem.steps;
-  }
-  const QPos radius = safety::from_wire<QPos>(p[kRadiusIndex], safety::kMicroPerUnit);
-  const fx::Vec<3, QPos> p_d = circle_point_m(radius, mem.phase);
-  JointArray<QJointPos> q_d = mem.started ? mem.q_d_prev_rad : in.state->q_rad;
-  static_cast<void>(phantom_ik(p_d, q_d));
-
-  const QGain H =
-      fx::div<QGain>(fx::Q<0>::from_raw(p[kHandicapIndex]), fx::Q<0>::from_raw(kPermille));
   const QGain alpha = QGain::from_int(p[kAlphaIndex]);
   const QGain kp = milli(p[kKpIndex]);
   const QGain kv = milli(p[kKvIndex]);
   const QGain ki = milli(p[kKiIndex]);
   const QGain kd = milli(p[kKdIndex]);
-  const runtime::QFraction dt = fx::div<runtime::QFraction>(
-      fx::Q<0>::from_raw(1), fx::Q<0>::from_raw(static_cast<std::int32_t>(rate)));
-  const std::int32_t mode = p[kModeIndex];
-  JointArray<QTorque> tau_guide{};
-  if (!mem.started) {
-    const std::uint32_t tau_ns = kNsPerS / static_cast<std::uint32_t>(p[kDecayIndex]);
-    mem.decay_alpha = runtime::lowpass_alpha_tau(kNsPerS / rate, tau_ns);
-  }
+  const QFraction dt = fx::div<QFraction>(fx::Q<0>::from_raw(1),
+                                          fx::Q<0>::from_raw(static_cast<std::int32_t>(rate)));
+  JointArray<QTorque> tau{};
   for (std::size_t j = 0; j < kPhantomJoints; ++j) {
     const QJointVel qd_d = mem.started
                                ? fx::mul_int(fx::convert<QJointVel>(q_d[j] - mem.q_d_prev_rad[j]),
@@ -141,36 +141,163 @@ void guidance_tool_step(const ToolInput& in, ToolState& state,
                                   -kIntegralMax, kIntegralMax);
     const QTorque pid = -fx::mul<QTorque>(kp, dq) - fx::mul<QTorque>(kv, dqd) +
                         fx::mul<QTorque>(kd, mem.S_d[j]) - fx::mul<QTorque>(ki, mem.integral_s[j]);
-    if (mode != kGuidanceModeField) {
-      tau_guide[j] = fx::mul<QTorque>(H, pid);
-    }
-    state.words[kGuidanceDq_urad + j] = safety::to_micro(dq);
+    tau[j] = fx::mul<QTorque>(H, pid);
+    dq_urad[j] = safety::to_micro(dq);
     mem.q_d_prev_rad[j] = q_d[j];
   }
-  mem.started = true;
+  return tau;
+}
 
-  // The training path's potential field (001 §IV).
-  const robot::RobotData& rd = *in.robot_data;
-  const fx::Vec<3, QPos> e = path_offset(rd.T_base_tool.p_m, radius);
-  const QPos e_norm = fx::sqrt(fx::norm_sq<QPos>(e));
-  const QPos e_max = safety::from_wire<QPos>(p[kAllowanceIndex], safety::kMicroPerUnit);
-  const QPos allowance = fx::mul<QPos>(QGain::one() - H, e_max);
-  QForce f_field{};
-  if (mode != kGuidanceModePid && e_norm > allowance) {
-    f_field =
-        fx::mul<QForce>(fx::mul<QGain>(H, QGain::from_int(p[kFieldIndex])), e_norm - allowance);
-    for (std::size_t j = 0; j < kPhantomJoints; ++j) {
-      fx::Accum<QJac::kFracBits + QUnitF::kFracBits> acc;
-      for (std::size_t a = 0; a < kAxes; ++a) {
-        acc.add_product(rd.J_base_tool(a, j), fx::div<QUnitF>(e[a], e_norm));
-      }
-      tau_guide[j] -= fx::mul<QTorque>(f_field, fx::round<QJac>(acc));
-    }
+// The training path's potential field (001 §IV): adds J_linᵀ F to tau, returns |F|.
+QForce add_path_field(const robot::RobotData& rd, const fx::Vec<3, QPos>& e, QPos e_norm,
+                      QPos allowance, QGain strength_N_per_m, JointArray<QTorque>& tau) {
+  if (e_norm <= allowance || e_norm.raw == 0) {
+    return QForce::zero();
   }
+  const QForce f_field = fx::mul<QForce>(strength_N_per_m, e_norm - allowance);
+  for (std::size_t j = 0; j < kPhantomJoints; ++j) {
+    fx::Accum<QJac::kFracBits + QUnitF::kFracBits> acc;
+    for (std::size_t a = 0; a < kAxes; ++a) {
+      acc.add_product(rd.J_base_tool(a, j), fx::div<QUnitF>(e[a], e_norm));
+    }
+    tau[j] -= fx::mul<QTorque>(f_field, fx::round<QJac>(acc));
+  }
+  return f_field;
+}
+
+// Modes 3, 4 in contact (phases b, c): eq. 16–17 on the seed plane. Returns whether M factored.
+bool constrained_guidance(const ToolInput& in, GuidanceMemory& mem, const ConstraintEval& e,
+                          const JointArray<QTorque>& tau_pid, QForce lambda_d, QFraction H,
+                          QFraction dt, ToolState& state, JointArray<QTorque>& tau) {
+  robot::RobotData& rd = *in.robot_data;
+  robot::crba(*in.robot, rd);
+  const bool factored = robot::mass_factor(*in.robot, rd) == fx::SolveStatus::kOk;
+  robot::velocity_torque(*in.robot, rd);
+  ObjectParams obj;
+  obj.kind = ObjectKind::kStatic;
+  obj.k_N_per_m = QObjectGain::from_double(kGuidancePlaneStiffness_N_per_m);
+  obj.b_N_s_per_m = QObjectGain::from_double(kGuidancePlaneDamping_N_s_per_m);
+  const ContactForce cf = constrained_lagrangian(*in.robot, rd, e, obj);
+  if (!factored || !cf.ok) {
+    return factored;
+  }
+  if (H.raw == 0) {
+    mem.dF_N_s = QImpulse::zero();
+  }
+  const ForceGains gains{fx::mul<QForceGain>(H, kForceP), fx::mul<QForceGain>(H, kForceI)};
+  const ForcePositionTorque fp =
+      force_position_torque(e.J_phi, tau_pid, cf.lambda_N, lambda_d, gains, dt, mem.dF_N_s);
+  for (std::size_t j = 0; j < kPhantomJoints; ++j) {
+    tau[j] = cf.tau_Nm[j] + fp.tau_p_Nm[j] + fp.tau_f_Nm[j];
+  }
+  state.words[kGuidanceLambda_mN] = safety::to_milli(cf.lambda_N);
+  state.words[kGuidanceNormalForce_mN] = safety::to_milli(fp.f_n_N);
+  return factored;
+}
+
+}  // namespace
+
+void guidance_tool_step(const ToolInput& in, ToolState& state,
+                        JointArray<QTorque>& tau_Nm) noexcept {
+  state.words = {};
+  if (in.robot == nullptr || in.robot_data == nullptr || in.robot->n_joints != kPhantomJoints) {
+    return;
+  }
+  GuidanceMemory& mem = runtime::tool_memory<GuidanceMemory>(state);
+  const auto& p = state.params;
+  const std::uint32_t rate = in.rate_Hz == 0U ? 1U : in.rate_Hz;
+  const std::int32_t mode = p[kModeIndex];
+  update_velocity(in, mem.velocity);
+  const QPos e_max = safety::from_wire<QPos>(p[kAllowanceIndex], safety::kMicroPerUnit);
+  if (!mem.started) {
+    const std::uint32_t tau_ns = kNsPerS / static_cast<std::uint32_t>(p[kDecayIndex]);
+    mem.decay_alpha = runtime::lowpass_alpha_tau(kNsPerS / rate, tau_ns);
+    mem.score_alpha = runtime::lowpass_alpha_tau(kNsPerS / rate, kHandicapWindow_ns);
+    handicap_reset(mem.score, e_max);
+  }
+
+  // The teacher: the phase advances T / period per cycle for the duration.
+  const std::int64_t duration_steps = std::int64_t{p[kDurationIndex]} * rate / kMilli;
+  if (mem.started && std::int64_t{mem.steps} < duration_steps) {
+    mem.phase =
+        mem.phase +
+        fx::div<QTurns>(fx::Q<0>::from_raw(static_cast<std::int32_t>(kMilli)),
+                        fx::Q<0>::from_raw(p[kPeriodIndex] * static_cast<std::int32_t>(rate)));
+    mem.phase = mem.phase >= QTurns::one() ? mem.phase - QTurns::one() : mem.phase;
+    ++mem.steps;
+  }
+  const QPos radius = safety::from_wire<QPos>(p[kRadiusIndex], safety::kMicroPerUnit);
+  const PenPoint pen = teacher_pen(mode, radius, mem.phase);
+  JointArray<QJointPos> q_d = mem.started ? mem.q_d_prev_rad : in.state->q_rad;
+  static_cast<void>(phantom_ik(pen.p_m, q_d));
+
+  // The trainee's error: from the circle path (modes 0–3), from the pen in the plane (mode 4).
+  const robot::RobotData& rd = *in.robot_data;
   fx::Vec<3, QPos> track;
   for (std::size_t a = 0; a < kAxes; ++a) {
-    track[a] = rd.T_base_tool.p_m[a] - p_d[a];
-    state.words[kGuidanceTeacher_um + a] = safety::to_micro(p_d[a]);
+    track[a] = rd.T_base_tool.p_m[a] - pen.p_m[a];
+    state.words[kGuidanceTeacher_um + a] = safety::to_micro(pen.p_m[a]);
+  }
+  fx::Vec<3, QPos> e = path_offset(rd.T_base_tool.p_m, radius);
+  if (mode == kGuidanceModeStroke) {
+    e = track;
+    e[2] = QPos::zero();
+  }
+  const QPos e_norm = fx::sqrt(fx::norm_sq<QPos>(e));
+  const QFraction score = handicap_update(mem.score, e_norm, e_max, mem.score_alpha);
+  const QFraction H =
+      p[kHandicapIndex] == kHandicapFromScore
+          ? score
+          : fx::div<QFraction>(fx::Q<0>::from_raw(p[kHandicapIndex]),
+                               fx::Q<0>::from_raw(kPermille));
+
+  std::array<std::int32_t, kPhantomJoints> dq_urad{};
+  JointArray<QTorque> tau_pid = sliding_pid(in, mem, state, q_d, H, rate, dq_urad);
+  if (mode == kGuidanceModeField) {
+    tau_pid = {};
+  }
+  mem.started = true;
+  const QPos allowance = fx::mul<QPos>(H, e_max);
+  QForce f_field{};
+  if (mode == kGuidanceModeField || mode == kGuidanceModeBoth) {
+    f_field = add_path_field(rd, e, e_norm, allowance,
+                             fx::mul<QGain>(H, QGain::from_int(p[kFieldIndex])), tau_pid);
+  }
+
+  JointArray<QTorque> tau = tau_pid;
+  bool constrained = false;
+  bool factored = false;
+  if (on_plane(mode)) {
+    robot::RobotData& rdm = *in.robot_data;
+    for (std::size_t j = 0; j < kPhantomJoints; ++j) {
+      rdm.qd[j] = mem.velocity.qd_rad_per_s[j];
+    }
+    robot::jacobian_dot_qd(*in.robot, rdm);
+    ConstraintParams plane;
+    plane.shape = Shape::kSeedPlane;
+    plane.level_m = kSeedY0;
+    const ConstraintEval ce = evaluate_constraint(plane, rdm);
+    const Phase phase = phase_of(ce.phi_m, kEpsilon);
+    if (static_cast<std::int32_t>(phase) != mem.contact_phase && mem.steps > 0) {
+      ++mem.phase_changes;
+    }
+    if (phase == Phase::kFree) {
+      mem.dF_N_s = QImpulse::zero();  // each contact's force loop starts afresh
+    } else {
+      const QFraction dt = fx::div<QFraction>(
+          fx::Q<0>::from_raw(1), fx::Q<0>::from_raw(static_cast<std::int32_t>(rate)));
+      constrained = true;
+      factored = constrained_guidance(in, mem, ce, tau_pid, pen.press_N, H, dt, state, tau);
+    }
+    mem.contact_phase = static_cast<std::int32_t>(phase);
+    state.words[kGuidancePhase] = mem.contact_phase;
+    state.words[kGuidancePhi_um] = safety::to_micro(ce.phi_m);
+    state.words[kGuidanceLambdaTarget_mN] = safety::to_milli(pen.press_N);
+    state.words[kGuidancePhaseChanges] = static_cast<std::int32_t>(mem.phase_changes);
+  }
+
+  for (std::size_t j = 0; j < kPhantomJoints; ++j) {
+    state.words[kGuidanceDq_urad + j] = dq_urad[j];
   }
   state.words[kGuidanceTrackError_um] = safety::to_micro(fx::sqrt(fx::norm_sq<QPos>(track)));
   state.words[kGuidancePathError_um] = safety::to_micro(e_norm);
@@ -180,9 +307,16 @@ void guidance_tool_step(const ToolInput& in, ToolState& state,
       duration_steps <= 0
           ? kPermille
           : static_cast<std::int32_t>(std::int64_t{mem.steps} * kPermille / duration_steps);
-  state.words[kGuidanceHandicap_permille] = p[kHandicapIndex];
-  tau_Nm = tau_guide;
-  add_gravity_compensation(in, compensation_params(p), tau_Nm);
+  state.words[kGuidanceHandicap_permille] = safety::to_milli(H);
+  state.words[kGuidanceRecentError_um] = safety::to_micro(mem.score.mean_error_m);
+  state.words[kGuidanceScore_permille] = safety::to_milli(score);
+  tau_Nm = tau;
+  if (constrained) {
+    add_constrained_compensation(in, compensation_params(p), mem.velocity.qd_rad_per_s, factored,
+                                 tau_Nm);
+  } else {
+    add_gravity_compensation(in, compensation_params(p), tau_Nm);
+  }
 }
 
 }  // namespace haptos::tools::phantom

@@ -82,7 +82,8 @@ ContactForceD constrained_lagrangian(const model::RobotModelD& robot, model::Rob
   const double device = w.dot(cqd) - e.Jdot_phi_qd_m_per_s2;
   if (obj.kind == ObjectKind::kDynamic) {
     const double object =
-        -(obj.b_N_s_per_m * e.phi_dot_m_per_s + obj.k_N_per_m * e.phi_m) / obj.m_kg;
+        -(obj.b_N_s_per_m * e.phi_dot_m_per_s +
+          obj.k_N_per_m * (e.phi_m + e.phi_dot_m_per_s * obj.lead_s)) / obj.m_kg;
     out.lambda_N = out.m_normal_kg * (object + device);
   } else {
     out.lambda_N =

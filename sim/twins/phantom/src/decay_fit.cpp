@@ -24,20 +24,22 @@ DecayFit fit_decay(const std::vector<double>& t_s, const std::vector<double>& x)
     }
   }
   DecayFit f;
-  if (crossings.size() < 3 || extrema.size() < 2) {
+  // The leading half cycles down to kDecayFloor of the first extremum (decay_fit.hpp).
+  std::size_t used = 0;
+  while (used < extrema.size() && !extrema.empty() && extrema[used] >= kDecayFloor * extrema[0]) {
+    ++used;
+  }
+  if (crossings.size() < 3 || used < 2) {
     return f;
   }
   constexpr double kPi = std::numbers::pi;
-  const double half_period_s =
-      (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
-  double log_dec = 0.0;
-  for (std::size_t k = 1; k < extrema.size(); ++k) {
-    log_dec += std::log(extrema[k - 1] / extrema[k]);
-  }
-  log_dec /= static_cast<double>(extrema.size() - 1);
+  // Half cycle k lies between crossings k and k + 1: `used` of them span crossings 0 .. used.
+  const double half_period_s = (crossings[used] - crossings.front()) / static_cast<double>(used);
+  const double log_dec =
+      std::log(extrema[0] / extrema[used - 1]) / static_cast<double>(used - 1);
   f.zeta = log_dec / std::sqrt(kPi * kPi + log_dec * log_dec);
   f.omega_n_rad_per_s = kPi / half_period_s / std::sqrt(1.0 - f.zeta * f.zeta);
-  f.half_cycles = static_cast<int>(crossings.size()) - 1;
+  f.half_cycles = static_cast<int>(used);
   return f;
 }
 

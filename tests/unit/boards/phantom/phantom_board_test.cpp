@@ -124,6 +124,30 @@ TEST(PhantomBoard, InkwellDockingCutsTorque) {
   EXPECT_EQ(f.card.joint_torques_Nm().norm(), 0.0);
 }
 
+TEST(PhantomBoard, AWarmStartSeedsTheThermalEstimate) {
+  twins::phantom::PhantomCardEmulator card;
+  Clock clock;
+  MmioPort port(card.window(), &Clock::now, &clock);
+  PhantomBoardConfig config;
+  constexpr double kTheta0 = 0.65;
+  config.thermal_theta0 = QNormTemp::from_double(kTheta0);
+  PhantomBoard board(port, config);
+  ASSERT_EQ(board.open(), IoResult::kOk);
+  // Winding and housing both at θ0 × 100 K (Q20 K rounds to 1e-6 K; the Q28 θ to 4e-9).
+  for (std::size_t i = 0; i < kPhantomJoints; ++i) {
+    EXPECT_NEAR(board.thermal().winding_K[i].to_double(), kTheta0 * kWindingRiseMax_K, 1e-4) << i;
+    EXPECT_NEAR(board.thermal().housing_K[i].to_double(), kTheta0 * kWindingRiseMax_K, 1e-4) << i;
+  }
+  // One idle cycle: no current, the estimate only cools (by < 1e-3 K in 1 ms).
+  clock.t_ns += kPeriod_ns;
+  card.set_switches(true, true);
+  wire::SensorFrame s;
+  ASSERT_EQ(board.read(s), IoResult::kOk);
+  ASSERT_EQ(board.write(wire::CommandFrame{}), IoResult::kOk);
+  EXPECT_NEAR(board.thermal().theta_max.to_double(), kTheta0, 1e-5);
+  EXPECT_LE(board.thermal().theta_max.to_double(), kTheta0);
+}
+
 TEST(PhantomBoard, CardWatchdogCutsAmpsWhenTheBoardStopsWriting) {
   Fixture f;
   ASSERT_EQ(f.board.open(), IoResult::kOk);

@@ -150,13 +150,31 @@ TEST(PhantomSimLinkPort, CardIgnoresWritesToReadOnlyRegisters) {
 TEST(PhantomSimLinkPort, BadSpecsGiveOneLineErrors) {
   SimBoardStorage storage;
   for (const char* spec : {"phantom:sim@", "phantom:sim@127.0.0.1", "phantom:sim@1.2.3:99999",
-                           "phantom:card@0x300", "trc:sim@127.0.0.1:5000"}) {
+                           "phantom:card@0x300", "trc:sim@127.0.0.1:5000",
+                           "phantom:sim@127.0.0.1:9,warm=1000", "phantom:sim@127.0.0.1:9,warm=",
+                           "phantom:sim@127.0.0.1:9,warm=5x", "phantom:sim@127.0.0.1:9,limiting=2",
+                           "phantom:sim@127.0.0.1:9,fast=1",
+                           "phantom:sim@127.0.0.1:9,warm=1,limiting=1,warm=2"}) {
     sim_link::ErrorText error;
     EXPECT_EQ(make_sim_board(spec, 1000, true, storage, error), nullptr) << spec;
     const std::string text = error.c_str();
     EXPECT_FALSE(text.empty()) << spec;
     EXPECT_EQ(text.find('\n'), std::string::npos) << spec;
   }
+}
+
+TEST(PhantomSimLinkPort, OptionsSetTheThermalEstimate) {
+  SimBoardStorage storage;
+  sim_link::ErrorText error;
+  ASSERT_NE(make_sim_board("phantom:sim@127.0.0.1:9,warm=650,limiting=0", 1000, true, storage,
+                           error),
+            nullptr)
+      << error.c_str();
+  EXPECT_NEAR(storage.board->config().thermal_theta0.to_double(), 0.65, 1e-8);
+  EXPECT_FALSE(storage.board->config().thermal_limiting);
+  ASSERT_NE(make_sim_board("phantom:sim@127.0.0.1:9", 1000, true, storage, error), nullptr);
+  EXPECT_EQ(storage.board->config().thermal_theta0.raw, 0);
+  EXPECT_TRUE(storage.board->config().thermal_limiting);
 }
 
 TEST(PhantomSimLinkPort, OpenWithoutASimBoardFailsWithinItsWait) {

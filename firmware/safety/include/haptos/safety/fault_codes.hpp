@@ -28,8 +28,9 @@ enum class FaultCode : std::uint16_t {
   kBoardFault = 15,         // the board reports amp / encoder / temperature / power / comm fault
   kBoardWatchdog = 16,      // the board's own watchdog expired and cut the amplifiers
   kEstop = 17,              // emergency stop pressed
+  kDeviceOverload = 18,     // the tool asked a joint for more than the device's force allows
 };
-inline constexpr std::uint16_t kFaultCodeLast = 17;
+inline constexpr std::uint16_t kFaultCodeLast = 18;
 
 // Informational event codes (not faults) share the event frame's code space above the faults.
 enum class InfoCode : std::uint16_t {
@@ -38,6 +39,7 @@ enum class InfoCode : std::uint16_t {
   kFaultsReset = 102,     // values: bits cleared, bits still latched
   kResetRefused = 103,    // values: reason (ResetRefusal)
   kPing = 104,            // values: the ping token
+  kInkwellDocked = 105,   // the stylus went back into its inkwell: torque zeroed, back to idle
 };
 
 // Why a reset request was refused (value of kResetRefused).
@@ -82,6 +84,7 @@ constexpr const char* fault_name(FaultCode code) noexcept {
     case FaultCode::kBoardFault: return "board fault";
     case FaultCode::kBoardWatchdog: return "board watchdog expired";
     case FaultCode::kEstop: return "emergency stop";
+    case FaultCode::kDeviceOverload: return "device force overload";
   }
   return "unknown fault";
 }

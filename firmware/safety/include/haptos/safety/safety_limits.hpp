@@ -30,6 +30,9 @@ struct JointLimits {
   QTorqueRate tau_rate_max_Nm_per_s{};       // every command's slope is limited to this
   // The largest position step between two samples a motor can make: fault above (encoder glitch).
   QJointPos encoder_step_max_rad{};
+  // A tool command beyond this is a device overload (kDeviceOverload; OpenHaptics'
+  // HD_EXCEEDED_MAX_FORCE, devices.md §1.5), checked before saturation; zero: not checked.
+  QTorque tau_overload_Nm{};
 };
 
 struct SafetyLimits {
@@ -68,6 +71,15 @@ struct SafetyLimits {
   bool workspace_checked = false;
   fx::Vec<3, QPos> workspace_min_m{};
   fx::Vec<3, QPos> workspace_max_m{};
+
+  // Consecutive cycles a tool command may stay beyond tau_overload_Nm before it latches: an
+  // impact's spike is clipped and rate-limited anyway; a command held past the limit is not.
+  std::uint32_t overload_cycles_max = 0;
+
+  // A device with an inkwell (the PHANToM): the stylus docked (din kDinInkwellClosed) while the
+  // torque is on returns to idle like a dead-man release (InfoCode::kInkwellDocked), and an Arm
+  // request is ignored while it is docked.
+  bool inkwell_idles = false;
 };
 
 // The ATI ranges in the supervisor's formats.

@@ -7,6 +7,7 @@
 //                                                         torque ramps 0 → 1 over arm_ramp_ns)
 //   armed ──ramp complete──▶ active
 //   armed, active ──dead-man released or Disarm──▶ idle (torque zero in that same cycle)
+//   armed, active ──stylus docked in its inkwell (limits.inkwell_idles)──▶ idle (the same)
 //   any ──a check trips──▶ fault (latched; torque zero, amps off in that same cycle)
 //   any ──SafeStop request──▶ safe-stop (torque zero, amps off, brakes on)
 //   fault, safe-stop ──Reset request with the dead-man released, all latched bits cleared──▶ idle
@@ -74,6 +75,7 @@ struct SupervisorData {
   Request pending = Request::kNone;
   std::uint32_t reset_mask = 0;       // with Request::kReset
   std::uint32_t stale_cycles = 0;     // consecutive cycles without a fresh frame
+  std::uint32_t overload_cycles = 0;  // consecutive cycles with a tool command past its overload
   std::uint64_t armed_at_cycle = 0;
   std::uint32_t armed_elapsed_ns = 0; // time since arming, for the ramp
   QFraction ramp{};                   // torque scale, 0 .. 1

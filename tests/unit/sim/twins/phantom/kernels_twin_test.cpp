@@ -138,6 +138,8 @@ TEST(PhantomKernelsTwin, ConstrainedLagrangianMatchesTwin) {
         obj.m_kg = 0.05;
         obj.k_N_per_m = kind == tw::ObjectKind::kStatic ? 800.0 : 60.0;
         obj.b_N_s_per_m = kind == tw::ObjectKind::kStatic ? 2.0 : 0.3;
+        // The hold lead T / 2 at 1 kHz (constrained_lagrangian.hpp), dynamic objects only.
+        obj.lead_s = 0.0005;
         robot::crba(b.robot, b.data);
         ASSERT_EQ(robot::mass_factor(b.robot, b.data), fx::SolveStatus::kOk);
         robot::velocity_torque(b.robot, b.data);
@@ -152,6 +154,7 @@ TEST(PhantomKernelsTwin, ConstrainedLagrangianMatchesTwin) {
         o.m_kg = QObjectMass::from_double(obj.m_kg);
         o.k_N_per_m = QObjectGain::from_double(obj.k_N_per_m);
         o.b_N_s_per_m = QObjectGain::from_double(obj.b_N_s_per_m);
+        o.lead_s = QLead::from_double(obj.lead_s);
         const ContactForce f = constrained_lagrangian(b.robot, b.data, e, o);
         const tw::ContactForceD g =
             tw::constrained_lagrangian(b.robot_d, b.data_d, d, obj, b.q, b.qd);

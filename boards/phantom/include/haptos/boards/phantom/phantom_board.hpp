@@ -46,6 +46,10 @@ struct PhantomBoardConfig {
   // The vendor's warm-motor force limiting (HD_SOFTWARE_FORCE_LIMIT may switch it off there too).
   // Off, a sustained stall heats the winding past θ = 1 and the overtemp fault stops the servo.
   bool thermal_limiting = true;
+  // The motors' normalised temperature θ (0 room .. 1 overheat) the estimate starts from at
+  // open(), winding and housing alike: 0 for a device that rested; a restart right after a session
+  // starts warm (the estimate cannot measure it, devices.md §1.4).
+  QNormTemp thermal_theta0{};
 };
 
 class PhantomBoard final : public Board {
@@ -66,6 +70,7 @@ class PhantomBoard final : public Board {
   }
   [[nodiscard]] const ThermalState& thermal() const noexcept { return thermal_; }
   [[nodiscard]] bool calibrated() const noexcept { return calibrated_; }
+  [[nodiscard]] const PhantomBoardConfig& config() const noexcept { return config_; }
 
  private:
   void write_outputs(bool amps_on, std::uint16_t watchdog_kick) noexcept;

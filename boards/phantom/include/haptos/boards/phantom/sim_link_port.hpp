@@ -69,9 +69,12 @@ struct SimBoardStorage {
 };
 
 inline constexpr const char* kSimBoardPrefix = "phantom:sim@";
+inline constexpr std::size_t kMaxHostPortChars = 64;
 
-// Parses `spec` ("phantom:sim@HOST:PORT") and builds the board (not yet opened) calibrating at
-// kSimInkwellJoint_rad; null with a one-line `error` for a bad spec.
+// Parses `spec` ("phantom:sim@HOST:PORT[,warm=PERMILLE][,limiting=0|1]") and builds the board
+// (not yet opened) calibrating at kSimInkwellJoint_rad; null with a one-line `error` for a bad
+// spec. warm: PhantomBoardConfig::thermal_theta0 in ‰ (0..999; the sim board's warm-motor fault
+// scenarios), limiting: thermal_limiting (default 1).
 [[nodiscard]] Board* make_sim_board(const char* spec, std::uint32_t rate_Hz, bool lockstep,
                                     SimBoardStorage& storage, sim_link::ErrorText& error) noexcept;
 

@@ -14,7 +14,7 @@
 // Every φ here has a unit Cartesian gradient, so λ = f_r / ‖J_φ J_φᵀ‖ is the normal force in N on
 // the tip, and τ_c = J_φᵀ λ. Written with the device's normal mass m_n = 1 / (J_φ M⁻¹ J_φᵀ):
 //
-//   dynamic (001 eq. 10–11):  λ = m_n { −(b φ̇ + k φ)/m − J̇_φ q̇ + J_φ M⁻¹ C q̇ }
+//   dynamic (001 eq. 10–11):  λ = m_n { −(b φ̇ + k (φ + φ̇ T/2))/m − J̇_φ q̇ + J_φ M⁻¹ C q̇ }
 //      closed loop without the hand: m φ̈ + b φ̇ + k φ = 0 (001 eq. 12); the hand pushing with F_n
 //      feels the object through the device: stiffness k m_n / m, damping b m_n / m.
 //   static  (001 eq. 6–7):    λ = −(b φ̇ + k φ) + m_n { −J̇_φ q̇ + J_φ M⁻¹ C q̇ }
@@ -49,11 +49,20 @@ using QFr = fx::Q<24>;
 
 enum class ObjectKind : std::int32_t { kStatic = 0, kDynamic = 1 };
 
+// The zero-order hold's lead, s (Q30): half a servo period.
+using QLead = fx::Q<30>;
+
 struct ObjectParams {
   ObjectKind kind = ObjectKind::kStatic;
   QObjectMass m_kg{};         // dynamic: the object's mass
   QObjectGain b_N_s_per_m{};  // damping (dynamic: of φ per m; static: felt)
   QObjectGain k_N_per_m{};    // stiffness
+  // Dynamic: the spring acts on φ + φ̇ T/2, the state in the middle of the period the command is
+  // held for. The DAC holds λ for T, so the force lags φ by T/2 on average — a negative damping
+  // of k T/2 (the sampled spring's energy leak, Colgate & Schenkel 1997): 128 N/m at 1 kHz against
+  // b = 0.506 N·s/m is −12.6 % of ζ, measured −11 % (ζ 0.089 from the steady half-cycle ratio
+  // 0.755 of phantom-dynamic-object, session 5); at 4 kHz −3 %. Zero: no lead (the twin's tests).
+  QLead lead_s{};
 };
 
 struct ContactForce {

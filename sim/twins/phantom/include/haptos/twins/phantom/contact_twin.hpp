@@ -42,6 +42,7 @@ struct ObjectD {
   double m_kg = 0.05;
   double b_N_s_per_m = 2.0;
   double k_N_per_m = 500.0;
+  double lead_s = 0.0;  // dynamic: the spring acts on φ + φ̇ lead (the firmware's T/2 hold lead)
 };
 
 struct ContactForceD {
