@@ -70,6 +70,29 @@ TEST(Render, SameScenesSamePixelsOnACoreContext) {
   EXPECT_EQ(other.render(scene, kWidth_px, kHeight_px).rgb, a.rgb);
 }
 
+// The renderer compiles one mesh program per light count (shaders.cpp): a light of zero colour
+// adds nothing, so the program for one more light, given such a light, must draw the same pixels
+// as the program for the scene's own count. Compares every count from one to the maximum.
+TEST(Render, EveryLightCountsProgramShadesTheSame) {
+  constexpr int kShaderLights = 4;  // kMaxShaderLights, host/viz/src/frame_setup.hpp
+  Scene scene = primitives_scene();
+  scene.lights.resize(1);
+  for (int count = 1; count < kShaderLights; ++count) {
+    Scene padded = scene;
+    DirectionalLight dark;
+    dark.direction = {0.3, -0.2, -1.0};
+    dark.color = Eigen::Vector3f::Zero();
+    padded.lights.push_back(dark);
+    const Image own = renderer().render(scene, 320, 240);
+    const Image more = renderer().render(padded, 320, 240);
+    EXPECT_EQ(own.rgb, more.rgb) << count << " lights against " << count + 1;
+    DirectionalLight fill;
+    fill.direction = {-0.5, 0.4, -0.6};
+    fill.color = {0.2f, 0.2f, 0.25f};
+    scene.lights.push_back(fill);
+  }
+}
+
 TEST(Render, AntiAliasingSmoothsEdges) {
   const Scene scene = flat_square();
   RendererOptions aliased;
@@ -101,7 +124,7 @@ TEST(Render, AntiAliasingSmoothsEdges) {
   EXPECT_EQ(none, 0u);
   EXPECT_GT(ss, 200u);
   EXPECT_GT(ms, 200u);
-  // FXAA blends a band about two pixels wide along the outline its luma test finds (616 pixels
+  // FXAA blends a band about two pixels wide along the outline its luma test finds (572 pixels
   // measured): at least half of the ≈ 330 the outline crosses must come out mixed.
   EXPECT_GT(fx, 165u);
   std::printf(

@@ -83,9 +83,9 @@ void append_draw_items(const Shape& shape, std::vector<DrawItem>& out) {
 void sort_for_drawing(std::vector<DrawItem>& items, const Eigen::Vector3d& eye_world_m) {
   std::stable_sort(items.begin(), items.end(), [&](const DrawItem& a, const DrawItem& b) {
     if (a.translucent != b.translucent) return !a.translucent;
-    if (!a.translucent) return false;
-    return (a.centre_world_m - eye_world_m).squaredNorm() >
-           (b.centre_world_m - eye_world_m).squaredNorm();
+    const double da = (a.centre_world_m - eye_world_m).squaredNorm();
+    const double db = (b.centre_world_m - eye_world_m).squaredNorm();
+    return a.translucent ? da > db : da < db;
   });
 }
 

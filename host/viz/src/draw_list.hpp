@@ -22,8 +22,9 @@ struct DrawItem {
 
 void append_draw_items(const Shape& shape, std::vector<DrawItem>& out);
 
-// Opaque items first, then translucent ones from the farthest to the nearest, so that blending
-// composites them in the order light would pass through them.
+// Opaque items first, from the nearest to the farthest (by centre), so that the depth test
+// rejects what they hide before it is shaded (early z); then translucent ones from the farthest
+// to the nearest, so that blending composites them in the order light would pass through them.
 void sort_for_drawing(std::vector<DrawItem>& items, const Eigen::Vector3d& eye_world_m);
 
 }  // namespace haptos::viz

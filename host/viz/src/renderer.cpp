@@ -216,8 +216,12 @@ struct Renderer::Impl {
     gl.Uniform1f(u.offset, shadow.offset_m);
   }
 
+  const gl::MeshProgram& mesh_program(const FrameSetup& frame) const {
+    return gl::mesh_program(programs, frame.lights.size());
+  }
+
   void set_mesh_frame_uniforms(const Scene& scene, const FrameSetup& frame) {
-    const gl::MeshProgram& p = programs.mesh;
+    const gl::MeshProgram& p = mesh_program(frame);
     gl.UniformMatrix4fv(p.view_proj, 1, GL_FALSE, frame.view_proj.data());
     const Eigen::Vector3f eye = scene.camera.position_m.cast<float>();
     gl.Uniform3f(p.eye_world, eye.x(), eye.y(), eye.z());
@@ -231,8 +235,8 @@ struct Renderer::Impl {
         colors[3 * i + k] = frame.lights[i].color[static_cast<Eigen::Index>(k)];
       }
     }
-    gl.Uniform3fv(p.light_dir, gl::kMaxLights, dirs.data());
-    gl.Uniform3fv(p.light_color, gl::kMaxLights, colors.data());
+    gl.Uniform3fv(p.light_dir, p.lights, dirs.data());
+    gl.Uniform3fv(p.light_color, p.lights, colors.data());
     const Ambient& a = scene.ambient;
     gl.Uniform3f(p.ambient_sky, a.sky.x(), a.sky.y(), a.sky.z());
     gl.Uniform3f(p.ambient_ground, a.ground.x(), a.ground.y(), a.ground.z());
@@ -262,7 +266,7 @@ struct Renderer::Impl {
   }
 
   void draw_items(const std::vector<DrawItem>& items, const FrameSetup& frame, bool translucent) {
-    const gl::MeshProgram& p = programs.mesh;
+    const gl::MeshProgram& p = mesh_program(frame);
     for (const DrawItem& item : items) {
       if (item.translucent != translucent) continue;
       const Eigen::Matrix3f linear = item.model.topLeftCorner<3, 3>();
@@ -399,12 +403,13 @@ struct Renderer::Impl {
     gl.DepthMask(GL_TRUE);
     gl.ClearDepth(1.0);
     gl.Clear(GL_DEPTH_BUFFER_BIT);
-    // Opaque shapes first, then the ground and the background, which the depth test then skips
-    // wherever the shapes cover them; blended things last.
+    // Opaque shapes first, nearest first (sort_for_drawing), then the ground and the background:
+    // llvmpipe tests depth before it shades, so whatever is hidden behind a nearer shape is not
+    // shaded; blended things last.
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.Disable(GL_BLEND);
-    gl.UseProgram(programs.mesh.id);
+    gl.UseProgram(mesh_program(frame).id);
     set_mesh_frame_uniforms(scene, frame);
     draw_items(items, frame, false);
     if (scene.ground.visible) draw_ground(scene, bounds, frame, ss);
@@ -413,7 +418,7 @@ struct Renderer::Impl {
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     draw_lines(scene, frame.view_proj, ss);
     gl.DepthMask(GL_FALSE);
-    gl.UseProgram(programs.mesh.id);
+    gl.UseProgram(mesh_program(frame).id);
     draw_items(items, frame, true);
     gl.DepthMask(GL_TRUE);
 

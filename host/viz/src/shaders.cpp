@@ -35,12 +35,13 @@ float shadow_visibility(vec3 p_world, vec3 n) {
 }
 )";
 
-// Blinn-Phong with a hemisphere ambient; up to kMaxLights lights (declared ahead of this from the
-// C++ constant), light 0 possibly shadowed.
+// Blinn-Phong with a hemisphere ambient; kLights lights (declared ahead of this: one program per
+// light count, so a scene with three lights does not pay a fourth light's specular power per
+// pixel), light 0 possibly shadowed.
 constexpr const char* kLighting = R"(
 uniform vec3 u_eye_world;
-uniform vec3 u_light_dir[kMaxLights];
-uniform vec3 u_light_color[kMaxLights];
+uniform vec3 u_light_dir[kLights];
+uniform vec3 u_light_color[kLights];
 uniform vec3 u_ambient_sky;
 uniform vec3 u_ambient_ground;
 
@@ -50,8 +51,8 @@ vec3 shade(vec3 albedo, float specular, float shininess, vec3 p_world, vec3 n) {
   float visible = shadow_visibility(p_world, n);
   // A constant trip count, so that the loop unrolls and the light uniforms are read directly (an
   // index only known at run time makes a software rasteriser gather them per pixel, which
-  // doubled the cost of a frame); missing lights have zero colour.
-  for (int i = 0; i < kMaxLights; ++i) {
+  // doubled the cost of a frame).
+  for (int i = 0; i < kLights; ++i) {
     vec3 l = -u_light_dir[i];
     float n_dot_l = max(dot(n, l), 0.0);
     vec3 h = normalize(l + v);
@@ -108,12 +109,16 @@ void main() {
 }
 )";
 
-// Grid lines are drawn by distance to the nearest line in pixels (fwidth), so they keep their
-// width on screen at any distance, and fade where the cells get smaller than a few pixels. The
-// ground is flat and matte, so its lighting is two constants from the CPU: what every point gets
-// (ambient and the unshadowed lights) and what light 0 adds where it is not in shadow. Its rim
-// fades into the background gradient, computed here, so the ground is opaque and the background
-// is drawn only where nothing else is.
+// Grid lines are drawn by distance to the nearest line in pixels, so they keep their width on
+// screen at any distance, and fade where the cells get smaller than a few pixels. Both grids come
+// from one derivative: the major cells are u_major_every minor ones, so their coordinate and its
+// pixel rate are the minor ones scaled (one fwidth and one reciprocal a pixel instead of two
+// each; the ground is most of the picture, and its shader was the largest share of a frame on
+// llvmpipe, measured). A line covers a pixel by its nearer axis (max of the two axes' coverage
+// is the coverage of the smaller distance). The ground is flat and matte, so its lighting is two
+// constants from the CPU: what every point gets (ambient and the unshadowed lights) and what
+// light 0 adds where it is not in shadow. Its rim fades into the background gradient, computed
+// here, so the ground is opaque and the background is drawn only where nothing else is.
 constexpr const char* kGroundFragment = R"(
 in vec3 v_position_world;
 uniform vec2 u_centre;
@@ -130,18 +135,23 @@ uniform vec4 u_background_bottom;  // sRGB
 uniform float u_viewport_height_px;
 out vec4 o_color;
 
-float grid(vec2 coord, float half_width_px) {
-  vec2 per_px = fwidth(coord);
-  vec2 distance_px = abs(fract(coord - 0.5) - 0.5) / max(per_px, vec2(1e-6));
-  vec2 cover = clamp(half_width_px + 0.5 - distance_px, 0.0, 1.0);
-  float dense = max(per_px.x, per_px.y);
-  return max(cover.x, cover.y) * (1.0 - smoothstep(0.12, 0.3, dense));
+// Coverage of the line nearest to coord (in cells), half_width_px wide each side, given the
+// pixels a cell spans (px_per_cell), faded out as the cells get dense (cells_per_px).
+float grid(vec2 coord, vec2 px_per_cell, float cells_per_px, float half_width_px) {
+  vec2 distance_px = abs(fract(coord - 0.5) - 0.5) * px_per_cell;
+  float cover = clamp(half_width_px + 0.5 - min(distance_px.x, distance_px.y), 0.0, 1.0);
+  return cover * (1.0 - smoothstep(0.12, 0.3, cells_per_px));
 }
 
 void main() {
   vec2 p = v_position_world.xy;
-  float minor = grid(p / u_cell, 0.5 * u_px_scale);
-  float major = grid(p / (u_cell * u_major_every), 0.8 * u_px_scale);
+  vec2 coord = p / u_cell;
+  vec2 per_px = max(fwidth(coord), vec2(1e-6));
+  vec2 px_per_cell = 1.0 / per_px;
+  float dense = max(per_px.x, per_px.y);
+  float minor = grid(coord, px_per_cell, dense, 0.5 * u_px_scale);
+  float major = grid(coord / u_major_every, px_per_cell * u_major_every, dense / u_major_every,
+                     0.8 * u_px_scale);
   vec3 albedo = mix(u_color.rgb, u_line_color.rgb, max(0.35 * minor, 0.8 * major));
   float visible = shadow_visibility(v_position_world, vec3(0.0, 0.0, 1.0));
   vec3 c = to_srgb(albedo * (u_light_base + u_light_key * visible));
@@ -240,10 +250,15 @@ void main() {
 
 // Fast approximate anti-aliasing (FXAA, T. Lottes, NVIDIA 2009/2011, the compact "FXAA PC 1"
 // variant) on the output-size picture: where the luma of a pixel's four diagonal neighbours
-// shows an edge, blend along the edge's direction with two or four bilinear taps (the source is
-// sampled with linear filtering). Flat areas (luma contrast below the threshold) pass through
-// unchanged, so the ground's grid and the shading stay as drawn. The five neighbourhood lookups
-// are texelFetch: on llvmpipe a filtered lookup costs about three unfiltered ones (measured).
+// shows an edge, blend along the edge's direction with two bilinear taps a sixth of the span
+// either side (the source is sampled with linear filtering). Flat areas (luma contrast below the
+// threshold) pass through unchanged, so the ground's grid and the shading stay as drawn. The five
+// neighbourhood lookups are texelFetch: on llvmpipe a filtered lookup costs about three
+// unfiltered ones (measured), and a branch does not skip work (every pixel pays for both sides).
+// So FXAA 1's second, wider pair of taps (its "four-tap" result, kept where its luma stays in the
+// neighbourhood's range) is left out: it smoothed long, nearly horizontal edges a little more,
+// and leaving it out took the pass's CPU time a 640 × 480 frame from about 7–8 ms to about
+// 5 ms (host/viz/README.md, Session 5).
 constexpr const char* kFxaaFragment = R"(
 uniform sampler2D u_source;
 uniform vec2 u_texel;  // 1 / source size
@@ -273,12 +288,8 @@ void main() {
   float reduce = max((l_nw + l_ne + l_sw + l_se) * 0.25 * kReduceMul, kReduceMin);
   float scale = 1.0 / (min(abs(dir.x), abs(dir.y)) + reduce);
   dir = clamp(dir * scale, vec2(-kSpanMax), vec2(kSpanMax)) * u_texel;
-  vec3 a = 0.5 * (textureLod(u_source, uv + dir * (1.0 / 3.0 - 0.5), 0.0).rgb +
-                  textureLod(u_source, uv + dir * (2.0 / 3.0 - 0.5), 0.0).rgb);
-  vec3 b = 0.5 * a + 0.25 * (textureLod(u_source, uv - 0.5 * dir, 0.0).rgb +
-                             textureLod(u_source, uv + 0.5 * dir, 0.0).rgb);
-  float l_b = luma(b);
-  o_color = vec4((l_b < l_min || l_b > l_max) ? a : b, 1.0);
+  o_color = vec4(0.5 * (textureLod(u_source, uv + dir * (1.0 / 3.0 - 0.5), 0.0).rgb +
+                        textureLod(u_source, uv + dir * (2.0 / 3.0 - 0.5), 0.0).rgb), 1.0);
 }
 )";
 
@@ -363,24 +374,27 @@ ShadowUniforms shadow_uniforms(const Api& gl, GLuint p) {
 
 Programs make_programs(const Api& gl) {
   Programs p{};
-  const std::string max_lights = "const int kMaxLights = " + std::to_string(kMaxLights) + ";\n";
-  p.mesh.id = link(
-      gl, "mesh",
-      {{GL_VERTEX_SHADER, {kMeshVertex}},
-       {GL_FRAGMENT_SHADER, {kColour, kShadow, max_lights.c_str(), kLighting, kMeshFragment}}});
-  p.mesh.shadow = shadow_uniforms(gl, p.mesh.id);
-  p.mesh.view_proj = gl.GetUniformLocation(p.mesh.id, "u_view_proj");
-  p.mesh.eye_world = gl.GetUniformLocation(p.mesh.id, "u_eye_world");
-  p.mesh.light_dir = gl.GetUniformLocation(p.mesh.id, "u_light_dir");
-  p.mesh.light_color = gl.GetUniformLocation(p.mesh.id, "u_light_color");
-  p.mesh.ambient_sky = gl.GetUniformLocation(p.mesh.id, "u_ambient_sky");
-  p.mesh.ambient_ground = gl.GetUniformLocation(p.mesh.id, "u_ambient_ground");
-  p.mesh.model = gl.GetUniformLocation(p.mesh.id, "u_model");
-  p.mesh.normal_matrix = gl.GetUniformLocation(p.mesh.id, "u_normal_matrix");
-  p.mesh.color = gl.GetUniformLocation(p.mesh.id, "u_color");
-  p.mesh.specular = gl.GetUniformLocation(p.mesh.id, "u_specular");
-  p.mesh.shininess = gl.GetUniformLocation(p.mesh.id, "u_shininess");
-  p.mesh.flip_facing = gl.GetUniformLocation(p.mesh.id, "u_flip_facing");
+  for (int n = 1; n <= kMaxLights; ++n) {
+    MeshProgram& m = p.mesh[static_cast<std::size_t>(n - 1)];
+    const std::string lights = "const int kLights = " + std::to_string(n) + ";\n";
+    const std::vector<const char*> fragment = {kColour, kShadow, lights.c_str(), kLighting,
+                                               kMeshFragment};
+    m.id = link(gl, "mesh", {{GL_VERTEX_SHADER, {kMeshVertex}}, {GL_FRAGMENT_SHADER, fragment}});
+    m.lights = n;
+    m.shadow = shadow_uniforms(gl, m.id);
+    m.view_proj = gl.GetUniformLocation(m.id, "u_view_proj");
+    m.eye_world = gl.GetUniformLocation(m.id, "u_eye_world");
+    m.light_dir = gl.GetUniformLocation(m.id, "u_light_dir");
+    m.light_color = gl.GetUniformLocation(m.id, "u_light_color");
+    m.ambient_sky = gl.GetUniformLocation(m.id, "u_ambient_sky");
+    m.ambient_ground = gl.GetUniformLocation(m.id, "u_ambient_ground");
+    m.model = gl.GetUniformLocation(m.id, "u_model");
+    m.normal_matrix = gl.GetUniformLocation(m.id, "u_normal_matrix");
+    m.color = gl.GetUniformLocation(m.id, "u_color");
+    m.specular = gl.GetUniformLocation(m.id, "u_specular");
+    m.shininess = gl.GetUniformLocation(m.id, "u_shininess");
+    m.flip_facing = gl.GetUniformLocation(m.id, "u_flip_facing");
+  }
 
   p.ground.id = link(gl, "ground",
                      {{GL_VERTEX_SHADER, {kGroundVertex}},
@@ -443,7 +457,8 @@ Programs make_programs(const Api& gl) {
 }
 
 void delete_programs(const Api& gl, const Programs& p) {
-  for (const GLuint id : {p.mesh.id, p.ground.id, p.depth.id, p.line.id, p.background.id,
+  for (const MeshProgram& m : p.mesh) gl.DeleteProgram(m.id);
+  for (const GLuint id : {p.ground.id, p.depth.id, p.line.id, p.background.id,
                           p.downsample.id, p.fxaa.id, p.overlay.id}) {
     gl.DeleteProgram(id);
   }

@@ -1,6 +1,10 @@
 // The GLSL 3.30 programs of the renderer and the uniform locations each one uses.
 #pragma once
 
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
 #include "frame_setup.hpp"
 #include "gl_api.hpp"
 
@@ -17,6 +21,7 @@ struct ShadowUniforms {  // shared by the mesh and the ground programs
 
 struct MeshProgram {
   GLuint id;
+  int lights;  // the lights it shades, 1..kMaxLights
   ShadowUniforms shadow;
   GLint view_proj;
   GLint eye_world;
@@ -92,7 +97,7 @@ struct OverlayProgram {  // screen-space quads: text glyphs (atlas coverage) or 
 };
 
 struct Programs {
-  MeshProgram mesh;
+  std::array<MeshProgram, kMaxLights> mesh;  // mesh[n - 1] shades n lights
   GroundProgram ground;
   DepthProgram depth;
   LineProgram line;
@@ -101,6 +106,12 @@ struct Programs {
   FxaaProgram fxaa;
   OverlayProgram overlay;
 };
+
+// The mesh program for a frame with `light_count` lights (none: the one-light program, its light
+// given zero colour).
+inline const MeshProgram& mesh_program(const Programs& p, std::size_t light_count) {
+  return p.mesh[std::clamp<std::size_t>(light_count, 1, p.mesh.size()) - 1];
+}
 
 // Compiles and links all programs; throws VizError with the driver's log on failure.
 Programs make_programs(const Api& gl);
