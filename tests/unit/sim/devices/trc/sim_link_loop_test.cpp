@@ -95,7 +95,11 @@ TEST(SimLinkLoop, LockstepLoopOverLoopbackUdp) {
   link.udp_port = sim.server.port();
   link.lockstep = true;
   SimLinkBackend backend(link);
-  TrcBoard board(backend, {});
+  // The tare from one record: the records here ramp by 1 N a step, so the default mean of the
+  // first records would tare somewhere in the ramp.
+  TrcBoardConfig config{};
+  config.ft.bias_average_records = 1;
+  TrcBoard board(backend, config);
   ASSERT_EQ(board.open(), IoResult::kOk) << board.last_error();
 
   wire::CommandFrame cmd{};
