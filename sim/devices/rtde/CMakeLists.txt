@@ -17,7 +17,7 @@ haptos_host_library(haptos_sim_ur_scenario
     src/ur_scenario_run.cpp
     src/ur_scenario_checks.cpp
   DEPS haptos_sim_rtde haptos_sim_operator haptos_sim_optoforce haptos_sim_link haptos_recording
-       haptos_tool_coupling tomlplusplus::tomlplusplus)
+       haptos_tool_coupling haptos_sim_scenario tomlplusplus::tomlplusplus)
 target_include_directories(haptos_sim_rtde PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 if(HAPTOS_PLATFORM STREQUAL "host")

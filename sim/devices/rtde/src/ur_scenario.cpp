@@ -3,9 +3,12 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include "haptos/scenario/parse.hpp"
 
 namespace haptos::sim::devices::rtde {
 namespace {
@@ -289,6 +292,10 @@ void read_expect(Reader r, UrScenario& s) {
   e.reach_margin_mm = reach.number("margin_mm", 0.0, 1000.0);
   reach.finish();
   e.fault = r.string("fault");
+  if (e.fault && *e.fault != "none" && !ur_fault_code(*e.fault)) {
+    r.fail("fault", "unknown fault '" + *e.fault + "' (fault_codes.hpp names in kebab-case, or none)",
+           r.node("fault"));
+  }
   e.final_state = r.string("final_state");
   if (e.final_state && *e.final_state != "idle" && *e.final_state != "active" &&
       *e.final_state != "fault") {
@@ -375,6 +382,21 @@ UrScenario load_ur_scenario(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return parse_ur_scenario(text.str(), path);
+}
+
+std::optional<std::uint16_t> ur_fault_code(std::string_view kebab_name) {
+  if (kebab_name.find('_') != std::string_view::npos) {
+    return std::nullopt;  // the snake_case spelling is sim/scenario's, not this format's
+  }
+  std::string snake(kebab_name);
+  std::replace(snake.begin(), snake.end(), '-', '_');
+  return haptos::scenario::fault_code_from_name(snake);
+}
+
+std::string ur_fault_name(std::uint16_t code) {
+  std::string kebab = haptos::scenario::fault_code_name(code);
+  std::replace(kebab.begin(), kebab.end(), '_', '-');
+  return kebab;
 }
 
 }  // namespace haptos::sim::devices::rtde

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "haptos/safety/fault_codes.hpp"
 #include "haptos/tools/coupling/coupling_tool.hpp"
 
 namespace haptos::sim::devices::rtde {
@@ -23,21 +24,11 @@ constexpr double kReachMinPull_N = 5.0;
 // The window before a fault in which the program must have been applying torque (s).
 constexpr double kActiveBefore_s = 0.1;
 
-// FaultCode (firmware/safety fault_codes.hpp) by the name a scenario uses: bit (code - 1).
-constexpr std::array<const char*, 17> kFaultNames = {
-    "config-mismatch", "cycle-jitter",     "cycle-overrun",  "comm-watchdog",  "sequence-gap",
-    "ft-overload-force", "ft-overload-torque", "ft-sensor-fault", "joint-hard-limit",
-    "joint-velocity", "singularity",       "workspace",      "encoder-jump",   "fx-overflow",
-    "board-fault",    "board-watchdog",    "estop"};
-
 std::string latched_names(std::uint32_t bits) {
   std::string out;
-  for (std::size_t i = 0; i < kFaultNames.size(); ++i) {
-    if (((bits >> i) & 1U) != 0U) {
-      if (!out.empty()) {
-        out += ',';
-      }
-      out += kFaultNames[i];
+  for (std::uint16_t code = 1; code <= safety::kFaultCodeLast; ++code) {
+    if (((bits >> (code - 1U)) & 1U) != 0U) {
+      out += (out.empty() ? "" : ",") + ur_fault_name(code);
     }
   }
   return out.empty() ? "none" : out;
@@ -172,10 +163,8 @@ void check_faults(const UrScenario& s, const RunRecord& r, Verdict& v) {
     if (*e.fault == "none") {
       ok = latched == 0U;
     } else {
-      const auto it = std::find_if(kFaultNames.begin(), kFaultNames.end(),
-                                   [&](const char* n) { return *e.fault == n; });
-      ok = it != kFaultNames.end() &&
-           ((latched >> static_cast<std::size_t>(it - kFaultNames.begin())) & 1U) != 0U;
+      const auto code = ur_fault_code(*e.fault);
+      ok = code && ((latched >> (*code - 1U)) & 1U) != 0U;
     }
     add(v, "fault " + *e.fault + " (latched: " + latched_names(latched) + ")", ok ? 1 : 0, 1, "",
         ok);

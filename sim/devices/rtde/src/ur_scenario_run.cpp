@@ -46,19 +46,6 @@ constexpr int kServerGrace_ms = 500;
 constexpr std::uint64_t kOptoConfigPoll_ns = 100'000'000;
 constexpr int kOptoConfigPolls = 100;  // 10 s for the firmware to start and send its command
 
-int wait_exit(pid_t pid, int timeout_ms) {
-  for (int waited = 0; waited < timeout_ms; waited += 10) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
-      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return -1;
-}
-
 pid_t spawn_fw(const std::vector<std::string>& args, const std::string& log_path) {
   std::vector<char*> argv;
   for (const std::string& a : args) {
@@ -300,7 +287,7 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
   std::atomic<int> fw_status{-1};
   std::thread reaper([&]() {
     const auto limit_ms = static_cast<int>(s.duration_s * kWallPerSimLimit * 1e3) + kExitWait_ms;
-    fw_status.store(wait_exit(fw, limit_ms));
+    fw_status.store(wait_child_exit(fw, limit_ms));
     std::this_thread::sleep_for(std::chrono::milliseconds(kServerGrace_ms));
     stop.store(true);
   });
@@ -321,6 +308,19 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
   write_summary(s, rec, v, out);
   print_verdict(s, rec, v, o.quiet);
   return v.passed ? 0 : 1;
+}
+
+int wait_child_exit(pid_t pid, int timeout_ms) {
+  for (int waited = 0; waited < timeout_ms; waited += 10) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return -1;
 }
 
 }  // namespace haptos::sim::devices::rtde

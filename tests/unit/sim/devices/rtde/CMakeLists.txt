@@ -20,7 +20,7 @@ endif()
 if(TARGET haptos-fw AND TARGET haptos-ursim)
   haptos_test(ur5e_gravity_hil_test
     SOURCES gravity_hil_test.cpp
-    DEPS haptos_sim_link
+    DEPS haptos_sim_link haptos_sim_ur_scenario
     LABELS hil
     TIMEOUT 180)
   target_compile_definitions(ur5e_gravity_hil_test PRIVATE

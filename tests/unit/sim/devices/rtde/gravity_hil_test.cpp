@@ -22,12 +22,14 @@
 #include <vector>
 
 #include "haptos/boards/sim_link/udp.hpp"
+#include "haptos/devices/rtde/ur_scenario_run.hpp"
 #include "haptos/wire/control_frame.hpp"
 
 extern char** environ;
 
 namespace sl = haptos::boards::sim_link;
 namespace wire = haptos::wire;
+namespace rtde = haptos::sim::devices::rtde;
 
 namespace {
 
@@ -91,19 +93,6 @@ std::string read_line(int fd) {
     line += ch;
   }
   return line;
-}
-
-int wait_exit(pid_t pid, int timeout_ms) {
-  for (int waited = 0; waited < timeout_ms; waited += 10) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
-      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return -1;
 }
 
 std::uint16_t free_udp_port() {
@@ -194,8 +183,8 @@ GravityRun run_gravity(const std::string& controller_gravity, const std::string&
       }
     }
   }
-  run.fw_status = wait_exit(fw.pid, 60000);
-  run.sim_status = wait_exit(sim.pid, 60000);
+  run.fw_status = rtde::wait_child_exit(fw.pid, 60000);
+  run.sim_status = rtde::wait_child_exit(sim.pid, 60000);
   run.summary = read_line(sim.stdout_fd);
   ::close(sim.stdout_fd);
   sl::udp_close(telemetry);

@@ -2,7 +2,9 @@
 // every shipped scenario parses; a bad one is one line FILE:LINE:COL: key: reason.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "haptos/devices/rtde/ur_scenario.hpp"
@@ -96,6 +98,23 @@ TEST(UrScenario, EachBadInputNamesItsPlace) {
   EXPECT_EQ(error_of(replace(kGood, "tool = \"coupling\"", "rate_Hz = 750")),
             "s.toml:8:11: firmware.rate_Hz: must be a multiple of the robot's 500 Hz");
   EXPECT_NE(error_of(replace(kGood, "[robot]", "[robot")).find("s.toml:5:"), std::string::npos);
+  EXPECT_EQ(error_of(replace(kGood, "fault = \"sequence-gap\"", "fault = \"sequence_gap\"")),
+            "s.toml:23:9: expect.fault: unknown fault 'sequence_gap' (fault_codes.hpp names in "
+            "kebab-case, or none)");
+}
+
+// The names are the supervisor's own (fault_codes.hpp via sim/scenario), in kebab-case, both ways,
+// for every code, the PHANToM's device-overload included.
+TEST(UrScenario, FaultNamesAreTheSupervisorsInKebabCase) {
+  EXPECT_EQ(rt::ur_fault_code("sequence-gap"), std::optional<std::uint16_t>(5));
+  EXPECT_EQ(rt::ur_fault_code("ft-overload-force"), std::optional<std::uint16_t>(6));
+  EXPECT_EQ(rt::ur_fault_code("device-overload"), std::optional<std::uint16_t>(18));
+  EXPECT_FALSE(rt::ur_fault_code("sequence_gap"));
+  EXPECT_FALSE(rt::ur_fault_code("meteor"));
+  for (std::uint16_t code = 1; code <= 18; ++code) {
+    EXPECT_EQ(rt::ur_fault_code(rt::ur_fault_name(code)), std::optional<std::uint16_t>(code))
+        << rt::ur_fault_name(code);
+  }
 }
 
 TEST(UrScenario, EveryShippedScenarioParses) {

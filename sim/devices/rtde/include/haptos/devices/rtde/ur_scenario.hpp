@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -77,7 +78,7 @@ struct UrExpect {
   std::optional<double> reach_t0_s;
   std::optional<double> reach_t1_s;
   std::optional<double> reach_margin_mm;
-  std::optional<std::string> fault;        // a FaultCode name that must latch, or "none"
+  std::optional<std::string> fault;        // a fault (ur_fault_code) that must latch, or "none"
   std::optional<std::string> final_state;  // idle, active, fault
   std::optional<double> torque_off_within_ms;  // after the first fault: direct_torque stops
   std::optional<double> fault_t_s;  // when the fault strikes (default: the first [[fault]]'s t_s)
@@ -116,6 +117,11 @@ struct UrScenario {
 
 // Reads and checks a scenario file (throws UrScenarioError).
 [[nodiscard]] UrScenario load_ur_scenario(const std::string& path);
+
+// A supervisor fault as a UR5e scenario names it: the fault_codes.hpp enumerator in kebab-case
+// (sequence-gap, ft-overload-force); the code, or nothing for an unknown name. And back.
+[[nodiscard]] std::optional<std::uint16_t> ur_fault_code(std::string_view kebab_name);
+[[nodiscard]] std::string ur_fault_name(std::uint16_t code);
 [[nodiscard]] UrScenario parse_ur_scenario(const std::string& text, const std::string& file);
 
 }  // namespace haptos::sim::devices::rtde

@@ -4,6 +4,8 @@
 // OUT/summary.json, OUT/plant.csv and OUT/fw.log (summary.json via a temporary and a rename).
 #pragma once
 
+#include <sys/types.h>
+
 #include <string>
 
 #include "haptos/devices/rtde/ur_scenario.hpp"
@@ -20,5 +22,9 @@ struct UrRunOptions {
 // 0: every check passed; 1: a check failed or a process did not finish. Throws
 // std::runtime_error (one line) when the run cannot be set up.
 [[nodiscard]] int run_ur_scenario(const UrScenario& s, const UrRunOptions& o);
+
+// Waits up to timeout_ms for the child process pid: its exit status, or -1 when it was killed by a
+// signal or did not finish in time (then it is killed and reaped).
+[[nodiscard]] int wait_child_exit(pid_t pid, int timeout_ms);
 
 }  // namespace haptos::sim::devices::rtde
