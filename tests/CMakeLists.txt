@@ -7,6 +7,10 @@ add_subdirectory(cross)
 if(HAPTOS_PLATFORM STREQUAL "host")
   add_subdirectory(fuzz)
   add_subdirectory(bench)
-  add_subdirectory(snapshot)
+  # The host-asan preset runs only the unit and fuzz families (./haptos preset_labels); it skips
+  # compiling the snapshot tests it would not run.
+  if(HAPTOS_SNAPSHOT_TESTS)
+    add_subdirectory(snapshot)
+  endif()
   haptos_add_present_subdirectories(hil)
 endif()

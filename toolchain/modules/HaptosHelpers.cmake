@@ -52,6 +52,21 @@ function(haptos_executable name)
   target_link_libraries(${name} PRIVATE ${A_DEPS})
 endfunction()
 
+# haptos_test_support: linked into every test program as an object (a static library would drop
+# it: nothing references its initializer). tests/support/private_tmpdir.cpp gives each test process
+# a temporary directory of its own (TEST_TMPDIR, TMPDIR). It also carries the precompiled header
+# the test programs reuse. Made on the first haptos_test() call.
+function(_haptos_test_support)
+  if(TARGET haptos_test_support)
+    return()
+  endif()
+  add_library(haptos_test_support OBJECT ${PROJECT_SOURCE_DIR}/tests/support/private_tmpdir.cpp)
+  _haptos_common(haptos_test_support)
+  target_link_libraries(haptos_test_support PRIVATE GTest::gtest)
+  target_precompile_headers(haptos_test_support PRIVATE <gtest/gtest.h> <cmath> <cstdint> <string>
+                            <vector> <array> <algorithm>)
+endfunction()
+
 # haptos_test(<name> SOURCES ... [DEPS ...] LABELS unit|hil|snapshot|cross|fuzz [TIMEOUT s])
 # A GoogleTest program; each TEST becomes one CTest test carrying the labels. In cross builds the
 # tests run through CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64).
@@ -63,10 +78,14 @@ function(haptos_test name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
-  # tests/support/private_tmpdir.cpp: a temporary directory per test process (TEST_TMPDIR, TMPDIR).
-  add_executable(${name} ${A_SOURCES} ${PROJECT_SOURCE_DIR}/tests/support/private_tmpdir.cpp)
+  _haptos_test_support()
+  add_executable(${name} ${A_SOURCES})
   _haptos_common(${name})
-  target_link_libraries(${name} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${A_DEPS} haptos_test_support GTest::gtest GTest::gtest_main)
+  # GoogleTest's header costs about a second per translation unit; it is parsed once, in the
+  # support object's precompiled header, for all test programs (same flags everywhere: tests add
+  # no compile options of their own).
+  target_precompile_headers(${name} REUSE_FROM haptos_test_support)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS "${A_LABELS}" TIMEOUT ${A_TIMEOUT}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
