@@ -57,7 +57,10 @@ TEST(DrawList, CapsuleIsACylinderAndTwoCaps) {
   EXPECT_NEAR(items[1].round_radius_m, 0.05, 1e-12);
 }
 
-TEST(DrawList, TranslucentItemsComeLastFarthestFirst) {
+// Opaque items nearest first (the depth test then rejects hidden pixels before they are shaded;
+// given here farther first, so keeping the given order fails), translucent ones last, farthest
+// first (blending composites them in the order light passes through them).
+TEST(DrawList, OpaqueNearestFirstThenTranslucentFarthestFirst) {
   std::vector<DrawItem> items;
   for (const auto& [x, alpha] :
        {std::pair{1.0, 0.5f}, std::pair{2.0, 1.0f}, std::pair{3.0, 0.5f}, std::pair{0.5, 1.0f}}) {
@@ -71,6 +74,8 @@ TEST(DrawList, TranslucentItemsComeLastFarthestFirst) {
   ASSERT_EQ(items.size(), 4u);
   EXPECT_FALSE(items[0].translucent);
   EXPECT_FALSE(items[1].translucent);
+  EXPECT_DOUBLE_EQ(items[0].centre_world_m.x(), 0.5);  // the nearer opaque one first
+  EXPECT_DOUBLE_EQ(items[1].centre_world_m.x(), 2.0);
   EXPECT_DOUBLE_EQ(items[2].centre_world_m.x(), 3.0);  // the farther translucent one first
   EXPECT_DOUBLE_EQ(items[3].centre_world_m.x(), 1.0);
 }
