@@ -5,9 +5,10 @@ haptos_firmware_library(haptos_ft
   DEPS haptos::shared)
 target_include_directories(haptos_ft PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
-# OptoForce HEX-E (UR5e handle): General DAQ frames, counts -> SI, offset and gravity compensation.
+# OptoForce HEX-E (UR5e handle): General DAQ frames and their serial stream framer, counts -> SI,
+# offset and gravity compensation.
 haptos_firmware_library(haptos_ft_optoforce
-  SOURCES src/optoforce.cpp
+  SOURCES src/optoforce.cpp src/optoforce_stream.cpp
   DEPS haptos::shared)
 target_include_directories(haptos_ft_optoforce PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 

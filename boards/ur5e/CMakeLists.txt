@@ -16,6 +16,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
     ${_gen}/haptos/boards/ur5e/urscript_text.hpp @ONLY)
   haptos_firmware_library(haptos_ur5e
     SOURCES src/rtde_client.cpp src/ur5e_board.cpp src/ur5e_setup.cpp src/opto_link.cpp
+            src/opto_serial.cpp
     DEPS haptos_ur5e_rtde haptos_board_api haptos_sim_link haptos_ft_optoforce haptos_robot)
   target_include_directories(haptos_ur5e PUBLIC ${_gen})
 endif()

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "haptos/fx/q.hpp"
+
 namespace haptos::boards::ft {
 namespace {
 
@@ -22,9 +24,7 @@ std::int32_t scaled(std::int64_t counts, std::int64_t scale, std::uint32_t den, 
     return 0;
   }
   const std::int64_t num = counts * scale;  // |counts| < 2^33, scale <= 1e6: fits
-  const std::int64_t d = static_cast<std::int64_t>(den);
-  const std::int64_t half = d / 2;
-  const std::int64_t q = num >= 0 ? (num + half) / d : -((-num + half) / d);
+  const std::int64_t q = fx::detail::div_round(num, static_cast<std::int64_t>(den));
   if (q > std::numeric_limits<std::int32_t>::max()) {
     clipped = true;
     return std::numeric_limits<std::int32_t>::max();
@@ -36,37 +36,29 @@ std::int32_t scaled(std::int64_t counts, std::int64_t scale, std::uint32_t den, 
   return static_cast<std::int32_t>(q);
 }
 
-// round(sum / n), ties away from zero; |sum| ≤ n · 2^31, so the mean fits an int32 count.
-std::int32_t rounded_mean(std::int64_t sum, std::uint32_t n) {
-  const std::int64_t d = static_cast<std::int64_t>(n);
-  const std::int64_t half = d / 2;
-  return static_cast<std::int32_t>(sum >= 0 ? (sum + half) / d : -((-sum + half) / d));
-}
-
 // One fresh record into a pending tare (ft_request_bias): the first sets the provisional zero,
 // the last of bias_average_records replaces it by the mean.
 void bias_add(const FtConfig& c, FtDriverState& s, const RdtRecord& r) {
-  if (s.bias_records == 0U) {
+  if (s.tare.taken == 0U) {
     s.bias_force_counts = r.force_counts;
     s.bias_torque_counts = r.torque_counts;
-    s.bias_sum_counts = {};
   }
+  std::array<std::int32_t, 2 * kFtAxes> sample{};
   for (std::size_t a = 0; a < kFtAxes; ++a) {
-    s.bias_sum_counts[a] += r.force_counts[a];
-    s.bias_sum_counts[a + kFtAxes] += r.torque_counts[a];
+    sample[a] = r.force_counts[a];
+    sample[a + kFtAxes] = r.torque_counts[a];
   }
-  ++s.bias_records;
   const std::uint32_t n =
       std::clamp<std::uint32_t>(c.bias_average_records, 1U, kBiasAverageMax_records);
-  if (s.bias_records < n) {
+  std::array<std::int32_t, 2 * kFtAxes> mean{};
+  if (!tare_add(s.tare, sample, n, mean)) {
     return;
   }
   for (std::size_t a = 0; a < kFtAxes; ++a) {
-    s.bias_force_counts[a] = rounded_mean(s.bias_sum_counts[a], n);
-    s.bias_torque_counts[a] = rounded_mean(s.bias_sum_counts[a + kFtAxes], n);
+    s.bias_force_counts[a] = mean[a];
+    s.bias_torque_counts[a] = mean[a + kFtAxes];
   }
   s.bias_requested = false;
-  s.bias_records = 0;
 }
 
 FtReading reading_of(const FtConfig& c, const FtDriverState& s, wire::FtStatus status) {
@@ -108,7 +100,7 @@ void ft_reset(FtDriverState& s) noexcept {
 
 void ft_request_bias(FtDriverState& s) noexcept {
   s.bias_requested = true;
-  s.bias_records = 0;
+  tare_restart(s.tare);
 }
 
 FtReading ft_update(const FtConfig& c, FtDriverState& s, const std::uint8_t* rdt,

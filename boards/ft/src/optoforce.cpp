@@ -39,12 +39,6 @@ bool header_is(const std::uint8_t* p, const std::array<std::uint8_t, N>& h) {
   return true;
 }
 
-// round(num / den) for den > 0, ties away from zero.
-std::int64_t div_round(std::int64_t num, std::int64_t den) {
-  const std::int64_t half = den / 2;
-  return num >= 0 ? (num + half) / den : -((-num + half) / den);
-}
-
 std::int32_t clip32(std::int64_t v) {
   constexpr std::int64_t kMax = 2147483647;
   return static_cast<std::int32_t>(v > kMax ? kMax : (v < -kMax ? -kMax : v));
@@ -133,7 +127,8 @@ std::array<std::int32_t, kOptoAxes> opto_counts_to_milli(
   for (std::size_t a = 0; a < kOptoAxes; ++a) {
     // eq. 5.1: counts / counts_nc * nc, in milli-units.
     out[a] = s.counts_nc[a] > 0
-                 ? clip32(div_round(std::int64_t{counts[a]} * s.capacity_milli[a], s.counts_nc[a]))
+                 ? clip32(fx::detail::div_round(std::int64_t{counts[a]} * s.capacity_milli[a],
+                                              s.counts_nc[a]))
                  : 0;
   }
   return out;
@@ -177,15 +172,12 @@ OptoReading opto_update(const OptoDriverConfig& c, OptoDriverState& s, const std
   const std::uint32_t n_bias = c.bias_samples == 0 ? 1U : c.bias_samples;
   if (s.samples < n_bias) {
     // §5.4: the first samples (the arm at rest, the hand off the handle) give the offset.
+    std::array<std::int32_t, kOptoAxes> sample{};
     for (std::size_t a = 0; a < kOptoAxes; ++a) {
-      s.bias_sum_milli[a] += std::int64_t{w[a]} - g[a];
+      sample[a] = clip32(std::int64_t{w[a]} - g[a]);
     }
     ++s.samples;
-    if (s.samples == n_bias) {
-      for (std::size_t a = 0; a < kOptoAxes; ++a) {
-        s.offset_milli[a] = clip32(div_round(s.bias_sum_milli[a], n_bias));
-      }
-    }
+    static_cast<void>(tare_add(s.tare, sample, n_bias, s.offset_milli));
     return r;  // kAbsent until the offset is known
   }
   ++s.samples;

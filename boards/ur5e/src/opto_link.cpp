@@ -6,6 +6,7 @@
 #include "haptos/fx/q.hpp"
 #include "haptos/robot/forward_kinematics.hpp"
 #include "haptos/robot/models.hpp"
+#include "opto_serial.hpp"
 
 namespace haptos::boards::ur5e {
 namespace {
@@ -18,6 +19,14 @@ constexpr std::uint32_t kMaxFramesPerPoll = 16;
 constexpr std::size_t kDatagram_B = 64;
 
 }  // namespace
+
+void opto_link_config_command(std::array<std::uint8_t, ft::kOptoConfig_B>& out) noexcept {
+  ft::OptoConfigCommand cmd{};
+  cmd.speed = ft::opto_speed_code(kOptoRate_Hz);
+  cmd.filter = kOptoFilterOff;
+  cmd.zero = ft::kOptoZeroRemove;
+  ft::encode_opto_config(cmd, out);
+}
 
 bool opto_link_open(OptoLink& link, std::uint32_t ipv4, std::uint16_t port, char* error,
                     std::size_t error_B) noexcept {
@@ -33,12 +42,8 @@ bool opto_link_open(OptoLink& link, std::uint32_t ipv4, std::uint16_t port, char
     std::snprintf(error, error_B, "OptoForce link: %s", link.socket.error.c_str());
     return false;
   }
-  ft::OptoConfigCommand cmd{};
-  cmd.speed = ft::opto_speed_code(kOptoRate_Hz);
-  cmd.filter = kOptoFilterOff;
-  cmd.zero = ft::kOptoZeroRemove;
   std::array<std::uint8_t, ft::kOptoConfig_B> bytes{};
-  ft::encode_opto_config(cmd, bytes);
+  opto_link_config_command(bytes);
   if (sim_link::udp_send(link.socket, bytes.data(), bytes.size()) != sim_link::UdpResult::kOk) {
     std::snprintf(error, error_B, "OptoForce link: config command: %s", link.socket.error.c_str());
     opto_link_close(link);
@@ -77,6 +82,7 @@ bool opto_link_open(OptoLink& link, std::uint32_t ipv4, std::uint16_t port, char
 
 void opto_link_close(OptoLink& link) noexcept {
   sim_link::udp_close(link.socket);
+  detail::opto_serial_close(link);
   link.open = false;
 }
 
@@ -91,8 +97,8 @@ void opto_link_poll(OptoLink& link, const std::array<std::int32_t, 6>& q_urad,
                                              fx::Q<0>::from_raw(kMicroPerUnit));
   }
   robot::forward_kinematics(model, link.fk);
-  bool got = false;
-  for (std::uint32_t i = 0; i < kMaxFramesPerPoll; ++i) {
+  bool got = link.serial_fd >= 0 && detail::opto_serial_take(link);
+  for (std::uint32_t i = 0; link.serial_fd < 0 && i < kMaxFramesPerPoll; ++i) {
     std::array<std::uint8_t, kDatagram_B> buf{};
     std::size_t n = 0;
     if (sim_link::udp_recv(link.socket, buf.data(), buf.size(), 0, n) != sim_link::UdpResult::kOk) {
@@ -103,7 +109,7 @@ void opto_link_poll(OptoLink& link, const std::array<std::int32_t, 6>& q_urad,
     ++link.stats.frames;
     got = true;
   }
-  link.stats.bad_frames = link.driver.bad_frames;
+  link.stats.bad_frames = link.driver.bad_frames + link.stream.bad_checksums;
   link.stats.lost = link.driver.lost_samples;
   link.packages_without_frame = got ? 0U : link.packages_without_frame + 1U;
   out.ft_status = link.packages_without_frame > kOptoStaleFrames ? wire::FtStatus::kFault

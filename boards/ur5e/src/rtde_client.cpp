@@ -201,6 +201,34 @@ ClientResult rtde_request(RtdeClient& c, std::size_t n_B, PackageType reply_type
   return ClientResult::kError;
 }
 
+ClientResult rtde_receive_newest(RtdeClient& c, int timeout_ms, PackageView& out,
+                                 std::uint32_t& superseded) noexcept {
+  superseded = 0;
+  bool have = false;
+  // The first package may wait; the rest only drain what has arrived. Every package is at least
+  // kHeader_B, so the bytes one read can bring bound the drain.
+  for (std::size_t i = 0; i < kRxBuffer_B / kHeader_B + kMaxPackagesBeforeReply; ++i) {
+    PackageView p{};
+    const ClientResult r = rtde_receive(c, have ? 0 : timeout_ms, p);
+    if (r == ClientResult::kTimeout) {
+      return have ? ClientResult::kOk : ClientResult::kTimeout;
+    }
+    if (r != ClientResult::kOk) {
+      return r;
+    }
+    if (p.type != static_cast<std::uint8_t>(PackageType::kDataPackage)) {
+      continue;
+    }
+    // The next receive moves c.rx: the newest data package is kept in c.newest.
+    std::memcpy(c.newest.data(), p.payload - kHeader_B, p.total_B);
+    out = p;
+    out.payload = c.newest.data() + kHeader_B;
+    superseded += have ? 1U : 0U;
+    have = true;
+  }
+  return have ? ClientResult::kOk : ClientResult::kTimeout;
+}
+
 void rtde_close(RtdeClient& c) noexcept {
   if (c.fd >= 0) {
     ::close(c.fd);

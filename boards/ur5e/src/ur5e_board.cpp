@@ -14,7 +14,6 @@ namespace {
 constexpr std::uint64_t kNsPerS = 1'000'000'000ULL;
 constexpr std::uint64_t kNsPerMs = 1'000'000ULL;
 constexpr std::int64_t kHalfRobotPeriod_ns = kRobotPeriod_ns / 2;
-constexpr std::uint32_t kMaxPackagesPerRead = 64;  // text messages skipped before a data package
 
 std::uint64_t monotonic_now_ns() {
   timespec ts{};
@@ -58,108 +57,117 @@ IoResult Ur5eBoard::fail(const char* what) noexcept {
 
 IoResult Ur5eBoard::wait_package() noexcept {
   const int timeout_ms = static_cast<int>(config_.lockstep ? kLockstepTimeout_ms : kLateTimeout_ms);
-  for (std::uint32_t i = 0; i < kMaxPackagesPerRead; ++i) {
-    PackageView p{};
-    const ClientResult r = rtde_receive(client_, timeout_ms, p);
-    if (r == ClientResult::kTimeout) {
-      if (config_.lockstep) {
-        std::snprintf(error_.data(), error_.size(),
-                      "RTDE: no data package for %u ms (the controller stopped stepping)",
-                      static_cast<unsigned>(kLockstepTimeout_ms));
-        return IoResult::kClosed;
-      }
-      ++stats_.late;
+  PackageView p{};
+  std::uint32_t superseded = 0;
+  const ClientResult r = rtde_receive_newest(client_, timeout_ms, p, superseded);
+  if (r == ClientResult::kTimeout) {
+    if (config_.lockstep) {
       std::snprintf(error_.data(), error_.size(),
-                    "RTDE: data package late (none within %u ms; %llu late so far)",
-                    static_cast<unsigned>(kLateTimeout_ms),
-                    static_cast<unsigned long long>(stats_.late));
-      return IoResult::kTimeout;
+                    "RTDE: no data package for %u ms (the controller stopped stepping)",
+                    static_cast<unsigned>(kLockstepTimeout_ms));
+      return IoResult::kClosed;
     }
-    if (r != ClientResult::kOk) {
-      std::snprintf(error_.data(), error_.size(), "%s", client_.error.data());
-      return r == ClientResult::kClosed ? IoResult::kClosed : IoResult::kError;
-    }
-    if (p.type != static_cast<std::uint8_t>(PackageType::kDataPackage)) {
-      continue;  // text messages (recorded by the client) and stray replies
-    }
-    std::size_t index = 0;
-    const RtdeError decoded = decode_data_package(p, &output_, 1, index);
-    if (decoded != RtdeError::kOk) {
-      std::snprintf(error_.data(), error_.size(), "RTDE data package: %s",
-                    rtde_error_text(decoded));
-      return IoResult::kTimeout;  // a corrupted sample: stale this cycle
-    }
-    const DataReader d{&p, &output_};
-    std::int64_t t_ns = 0;
-    std::int64_t robot_mode = 0;
-    std::int64_t safety_mode = 0;
-    std::int64_t runtime_state = 0;
-    std::int64_t inputs = 0;
-    std::int64_t echo = 0;
-    std::array<std::int32_t, kUr5eJoints> q{};
-    std::array<std::int32_t, kUr5eJoints> qd{};
-    std::array<std::int32_t, kUr5eJoints> pose{};
-    const RtdeError errors[] = {
-        read_scaled64(d, kOutTimestamp, kNanoPerUnit, t_ns),
-        read_scaled(d, kOutActualQ, kMicroPerUnit, q.data(), kUr5eJoints),
-        read_scaled(d, kOutActualQd, kMicroPerUnit, qd.data(), kUr5eJoints),
-        read_scaled(d, kOutActualTcpPose, kMicroPerUnit, pose.data(), kUr5eJoints),
-        read_integer(d, kOutRobotMode, robot_mode),
-        read_integer(d, kOutSafetyMode, safety_mode),
-        read_integer(d, kOutRuntimeState, runtime_state),
-        read_integer(d, kOutDigitalInputs, inputs),
-        read_integer(d, kOutEcho, echo),
-    };
-    for (const RtdeError e : errors) {
-      if (e != RtdeError::kOk) {
-        std::snprintf(error_.data(), error_.size(), "RTDE data package: %s", rtde_error_text(e));
-        return IoResult::kTimeout;
-      }
-    }
-    if (!have_package_) {
-      t0_ns_ = t_ns;
-    }
-    // Packages since the first, from the controller's own clock (rounded to its 2 ms grid).
-    const std::int64_t since_ns = t_ns - t0_ns_;
-    const std::uint64_t index_now =
-        since_ns <= 0 ? 0U
-                      : static_cast<std::uint64_t>((since_ns + kHalfRobotPeriod_ns) /
-                                                   std::int64_t{kRobotPeriod_ns});
-    if (have_package_ && index_now <= index_) {
-      std::snprintf(error_.data(), error_.size(),
-                    "RTDE: data package timestamp %lld ns does not advance",
-                    static_cast<long long>(t_ns));
-      return IoResult::kTimeout;
-    }
-    if (have_package_ && index_now > index_ + 1U) {
-      stats_.missed += index_now - index_ - 1U;
-      std::snprintf(error_.data(), error_.size(),
-                    "RTDE: %llu data package(s) missed before t = %lld ns (%llu so far)",
-                    static_cast<unsigned long long>(index_now - index_ - 1U),
-                    static_cast<long long>(t_ns), static_cast<unsigned long long>(stats_.missed));
-    }
-    index_ = index_now;
-    have_package_ = true;
-    t_ns_ = t_ns;
-    arrival_ns_ = monotonic_now_ns();
-    q_urad_ = q;
-    qd_urad_per_s_ = qd;
-    tcp_pose_ = pose;
-    robot_mode_ = static_cast<std::int32_t>(robot_mode);
-    safety_mode_ = static_cast<std::int32_t>(safety_mode);
-    runtime_state_ = static_cast<std::uint32_t>(runtime_state);
-    digital_inputs_ = static_cast<std::uint64_t>(inputs);
-    echo_ = static_cast<std::int32_t>(echo);
-    // The script echoes the counter of the last input it applied; ours is counter_.
-    // In lockstep it is the one sent last; in real time it may be one behind.
-    const bool tracking = echo_ != 0 && (echo_ == counter_ || echo_ == counter_ - 1);
-    echo_seen_ = echo_seen_ || tracking;
-    stats_.echo_lag = tracking ? 0U : stats_.echo_lag + 1U;
-    ++stats_.packages;
-    return IoResult::kOk;
+    ++stats_.timeouts;
+    std::snprintf(error_.data(), error_.size(),
+                  "RTDE: no data package within %u ms (%llu read timeouts so far)",
+                  static_cast<unsigned>(kLateTimeout_ms),
+                  static_cast<unsigned long long>(stats_.timeouts));
+    return IoResult::kTimeout;
   }
-  std::snprintf(error_.data(), error_.size(), "RTDE: only text messages, no data package");
-  return IoResult::kTimeout;
+  if (r != ClientResult::kOk) {
+    std::snprintf(error_.data(), error_.size(), "%s", client_.error.data());
+    return r == ClientResult::kClosed ? IoResult::kClosed : IoResult::kError;
+  }
+  std::size_t index = 0;
+  const RtdeError decoded = decode_data_package(p, &output_, 1, index);
+  if (decoded != RtdeError::kOk) {
+    std::snprintf(error_.data(), error_.size(), "RTDE data package: %s",
+                  rtde_error_text(decoded));
+    return IoResult::kTimeout;  // a corrupted sample: stale this cycle
+  }
+  const DataReader d{&p, &output_};
+  std::int64_t t_ns = 0;
+  std::int64_t robot_mode = 0;
+  std::int64_t safety_mode = 0;
+  std::int64_t runtime_state = 0;
+  std::int64_t inputs = 0;
+  std::int64_t echo = 0;
+  std::array<std::int32_t, kUr5eJoints> q{};
+  std::array<std::int32_t, kUr5eJoints> qd{};
+  std::array<std::int32_t, kUr5eJoints> pose{};
+  const RtdeError errors[] = {
+      read_scaled64(d, kOutTimestamp, kNanoPerUnit, t_ns),
+      read_scaled(d, kOutActualQ, kMicroPerUnit, q.data(), kUr5eJoints),
+      read_scaled(d, kOutActualQd, kMicroPerUnit, qd.data(), kUr5eJoints),
+      read_scaled(d, kOutActualTcpPose, kMicroPerUnit, pose.data(), kUr5eJoints),
+      read_integer(d, kOutRobotMode, robot_mode),
+      read_integer(d, kOutSafetyMode, safety_mode),
+      read_integer(d, kOutRuntimeState, runtime_state),
+      read_integer(d, kOutDigitalInputs, inputs),
+      read_integer(d, kOutEcho, echo),
+  };
+  for (const RtdeError e : errors) {
+    if (e != RtdeError::kOk) {
+      std::snprintf(error_.data(), error_.size(), "RTDE data package: %s", rtde_error_text(e));
+      return IoResult::kTimeout;
+    }
+  }
+  if (!have_package_) {
+    t0_ns_ = t_ns;
+  }
+  // Packages since the first, from the controller's own clock (rounded to its 2 ms grid).
+  const std::int64_t since_ns = t_ns - t0_ns_;
+  const std::uint64_t index_now =
+      since_ns <= 0 ? 0U
+                    : static_cast<std::uint64_t>((since_ns + kHalfRobotPeriod_ns) /
+                                                 std::int64_t{kRobotPeriod_ns});
+  if (have_package_ && index_now <= index_) {
+    std::snprintf(error_.data(), error_.size(),
+                  "RTDE: data package timestamp %lld ns does not advance",
+                  static_cast<long long>(t_ns));
+    return IoResult::kTimeout;
+  }
+  // Between the last package used and this one: the late ones came (superseded), the rest
+  // never did.
+  const std::uint64_t between = have_package_ ? index_now - index_ - 1U : 0U;
+  const std::uint64_t missed = between > superseded ? between - superseded : 0U;
+  if (missed > 0U) {
+    stats_.missed += missed;
+    std::snprintf(error_.data(), error_.size(),
+                  "RTDE: %llu data package(s) missed before t = %lld ns (%llu so far)",
+                  static_cast<unsigned long long>(missed), static_cast<long long>(t_ns),
+                  static_cast<unsigned long long>(stats_.missed));
+  }
+  if (superseded > 0U) {
+    stats_.late += superseded;
+    // Lockstep: each late package is a robot period in which no fresh sample reached the
+    // firmware, as the real-time read would have timed out through it.
+    stale_pending_ = config_.lockstep ? superseded * subcycles_ : 0U;
+    std::snprintf(error_.data(), error_.size(),
+                  "RTDE: %u data package(s) late (a newer one had arrived) before t = %lld ns "
+                  "(%llu so far)",
+                  static_cast<unsigned>(superseded), static_cast<long long>(t_ns),
+                  static_cast<unsigned long long>(stats_.late));
+  }
+  index_ = index_now;
+  have_package_ = true;
+  t_ns_ = t_ns;
+  arrival_ns_ = monotonic_now_ns();
+  q_urad_ = q;
+  qd_urad_per_s_ = qd;
+  tcp_pose_ = pose;
+  robot_mode_ = static_cast<std::int32_t>(robot_mode);
+  safety_mode_ = static_cast<std::int32_t>(safety_mode);
+  runtime_state_ = static_cast<std::uint32_t>(runtime_state);
+  digital_inputs_ = static_cast<std::uint64_t>(inputs);
+  echo_ = static_cast<std::int32_t>(echo);
+  // The script echoes the counter of the last input it applied; ours is counter_.
+  // In lockstep it is the one sent last; in real time it may be one behind.
+  const bool tracking = echo_ != 0 && (echo_ == counter_ || echo_ == counter_ - 1);
+  echo_seen_ = echo_seen_ || tracking;
+  stats_.echo_lag = tracking ? 0U : stats_.echo_lag + 1U;
+  ++stats_.packages;
+  return IoResult::kOk;
 }
 
 void Ur5eBoard::fill(wire::SensorFrame& out) const noexcept {
@@ -221,11 +229,20 @@ IoResult Ur5eBoard::read(wire::SensorFrame& out) noexcept {
   }
   read_ok_ = false;
   if (subcycle_ == 0U) {
-    const IoResult r = wait_package();
-    if (r != IoResult::kOk) {
-      return r;
+    if (!unread_) {
+      const IoResult r = wait_package();
+      if (r != IoResult::kOk) {
+        return r;
+      }
+      opto_link_poll(opto_, q_urad_, ft_);
+      unread_ = true;
     }
-    opto_link_poll(opto_, q_urad_, ft_);
+    if (stale_pending_ > 0U) {
+      // Lockstep: the stale cycles of the late packages come before the newest package.
+      --stale_pending_;
+      return IoResult::kTimeout;
+    }
+    unread_ = false;
   } else if (!config_.lockstep) {
     sleep_until(arrival_ns_ + std::uint64_t{subcycle_} * period_ns_);
   }

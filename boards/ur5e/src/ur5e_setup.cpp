@@ -91,13 +91,20 @@ bool parse_ur5e_spec(const char* spec, Ur5eBoardConfig& out,
     } else if (key_n == 7 && std::strncmp(key, "deadman", key_n) == 0) {
       ok = parse_uint(value, value_n, kMaxDeadmanBit, v);
       out.deadman_input = v;
+    } else if (key_n == 4 && std::strncmp(key, "opto", key_n) == 0 && value_n > 0U &&
+               value[0] == '/') {
+      ok = value_n < out.opto_device.size();
+      if (ok) {
+        std::memcpy(out.opto_device.data(), value, value_n);
+        out.opto_device[value_n] = '\0';
+      }
     } else if (key_n == 4 && std::strncmp(key, "opto", key_n) == 0) {
       ok = parse_uint(value, value_n, kMaxPort, v) && v != 0U;
       out.opto_port = static_cast<std::uint16_t>(v);
     } else {
       std::snprintf(error.data(), error.size(),
                     "ur5e@: unknown option '%.*s' (known: upload=PORT, base=0..40, deadman=0..63, "
-                    "opto=PORT)",
+                    "opto=PORT|/dev/PATH)",
                     static_cast<int>(n), key);
       return false;
     }
@@ -248,7 +255,11 @@ IoResult Ur5eBoard::setup() noexcept {
   }
 
   // The OptoForce first, so that its frames accompany the first data package.
-  if (config_.opto_port != 0U &&
+  if (config_.opto_device[0] != '\0' &&
+      !opto_link_open_serial(opto_, config_.opto_device.data(), error_.data(), error_.size())) {
+    return IoResult::kError;
+  }
+  if (config_.opto_device[0] == '\0' && config_.opto_port != 0U &&
       !opto_link_open(opto_, config_.ipv4, config_.opto_port, error_.data(), error_.size())) {
     return IoResult::kError;
   }

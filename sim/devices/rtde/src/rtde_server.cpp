@@ -223,13 +223,14 @@ void RtdeServer::step() {
   if (hook_) {
     hook_(controller_);
   }
-  if (scenario_hook_ && !scenario_hook_(controller_)) {
+  const Delivery delivery = scenario_hook_ ? scenario_hook_(controller_) : Delivery::kSend;
+  if (delivery == Delivery::kWithhold) {
     return;
   }
   for (auto& s : sessions_) {
     if (!s->closed && s->started && s->has_output &&
         (controller_.steps - s->started_step) % s->decimation == 0U) {
-      send_data(*s);
+      send_data(*s, delivery == Delivery::kHold);
     }
   }
 }

@@ -221,7 +221,7 @@ void RtdeServer::send_text(Session& s, const std::string& text, ur::MessageLevel
   send_package(s, ur::finish_package(w));
 }
 
-void RtdeServer::send_data(Session& s) {
+void RtdeServer::send_data(Session& s, bool hold) {
   ur::PackageWriter w = ur::begin_data_package(tx_, s.output.id);
   if (s.protocol < ur::kProtocolVersion2) {
     w.size_B = ur::kHeader_B;  // v1 data packages carry no recipe id (URCL's reading, rtde.md §3.7)
@@ -229,7 +229,16 @@ void RtdeServer::send_data(Session& s) {
   for (std::size_t i = 0; i < s.output.count; ++i) {
     detail::pack_output(controller_, s.output_names[i], s.output.types[i], w);
   }
-  send_package(s, ur::finish_package(w));
+  const std::size_t n_B = ur::finish_package(w);
+  if (hold) {
+    s.held.insert(s.held.end(), tx_.begin(), tx_.begin() + static_cast<std::ptrdiff_t>(n_B));
+    ++stats_.data_held;
+    return;
+  }
+  // The held packages go out in front, in the order the controller made them.
+  s.tx.insert(s.tx.end(), s.held.begin(), s.held.end());
+  s.held.clear();
+  send_package(s, n_B);
   ++stats_.data_sent;
   s.awaiting_input = !s.inputs.empty();
 }

@@ -15,6 +15,7 @@ struct RtdeServer::Session {
   int fd = -1;
   std::vector<std::uint8_t> rx;
   std::vector<std::uint8_t> tx;  // queued bytes the socket has not taken yet
+  std::vector<std::uint8_t> held;  // data packages held back (Delivery::kHold), sent with the next
   std::uint16_t protocol = 1;    // until a V request is accepted (rtde.md §8)
   bool has_output = false;       // a valid output recipe is set up
   ur::Recipe output{};

@@ -17,6 +17,9 @@ constexpr std::uint32_t kRateMin_Hz = 500;   // the UR5e's RTDE rate (app::kUr5e
 constexpr std::uint32_t kRateMax_Hz = 4000;  // app::kRateMax_Hz, multiples of 500 Hz
 constexpr std::uint32_t kRobotRate_Hz = 500;
 constexpr std::uint32_t kMaxLostPackets = 1000;
+// Held-back packages arrive in one burst; the board's receive buffer (kRxBuffer_B, 16 KiB) holds
+// this many of its output packages (under 200 bytes each) with room to spare.
+constexpr std::uint32_t kMaxLatePackets = 50;
 constexpr double kMaxHandForce_N = 1000.0;
 
 // One table of the file: typed reads with positions, and unknown keys reported on finish().
@@ -243,11 +246,14 @@ void read_faults(Reader& root, UrScenario& s) {
     UrFault x;
     const std::optional<std::string> kind = f.string("kind");
     if (!kind) {
-      f.fail("kind", "missing (packet-loss, protective-stop, deadman-release)");
+      f.fail("kind", "missing (packet-loss, late-packets, protective-stop, deadman-release)");
     }
     if (*kind == "packet-loss") {
       x.kind = UrFaultKind::kPacketLoss;
       x.packets = static_cast<std::uint32_t>(f.integer("packets", 1, kMaxLostPackets).value_or(1));
+    } else if (*kind == "late-packets") {
+      x.kind = UrFaultKind::kLatePackets;
+      x.packets = static_cast<std::uint32_t>(f.integer("packets", 1, kMaxLatePackets).value_or(1));
     } else if (*kind == "protective-stop") {
       x.kind = UrFaultKind::kProtectiveStop;
     } else if (*kind == "deadman-release") {
@@ -255,7 +261,7 @@ void read_faults(Reader& root, UrScenario& s) {
       x.duration_s = f.required("duration_s", 0.0, s.duration_s);
     } else {
       f.fail("kind", "unknown fault '" + *kind +
-                         "' (known: packet-loss, protective-stop, deadman-release)", f.node("kind"));
+                         "' (known: packet-loss, late-packets, protective-stop, deadman-release)", f.node("kind"));
     }
     x.t_s = f.required("t_s", 0.0, s.duration_s);
     f.finish();

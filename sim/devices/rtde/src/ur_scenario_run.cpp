@@ -225,7 +225,7 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
   std::uint64_t last_arm_step = 0;
   bool armed_once = false;
   bool stopped = false;
-  server.set_scenario_hook([&](Ur5eController& c) -> bool {
+  server.set_scenario_hook([&](Ur5eController& c) -> Delivery {
     const double t = static_cast<double>(c.steps) * kControlPeriod_s;
     for (int i = 0; i < 64; ++i) {
       wire::AnyFrame any{};
@@ -260,16 +260,19 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
       };
     }
     c.options.deadman_held = hand::deadman_held(hand_model, t);
-    bool send = true;
+    Delivery send = Delivery::kSend;
     for (const UrFault& f : s.faults) {
       const bool now = t >= f.t_s && t < f.t_s + kControlPeriod_s;
       if (f.kind == UrFaultKind::kProtectiveStop && now && !stopped) {
         protective_stop(c, "scenario: protective stop at t = " + std::to_string(f.t_s) + " s");
         stopped = true;
       }
-      if (f.kind == UrFaultKind::kPacketLoss && t >= f.t_s &&
-          t < f.t_s + static_cast<double>(f.packets) * kControlPeriod_s) {
-        send = false;
+      const bool within = t >= f.t_s && t < f.t_s + static_cast<double>(f.packets) * kControlPeriod_s;
+      if (f.kind == UrFaultKind::kPacketLoss && within) {
+        send = Delivery::kWithhold;
+      }
+      if (f.kind == UrFaultKind::kLatePackets && within && send == Delivery::kSend) {
+        send = Delivery::kHold;
       }
     }
     if (opto_ready.load()) {

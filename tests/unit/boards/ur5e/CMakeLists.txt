@@ -9,7 +9,7 @@ haptos_test(ur5e_rtde_codec_test
 
 if(TARGET haptos_ur5e)
   haptos_test(ur5e_board_test
-    SOURCES ur5e_board_test.cpp fake_controller.cpp opto_link_test.cpp
+    SOURCES ur5e_board_test.cpp fake_controller.cpp opto_link_test.cpp rtde_client_test.cpp
     DEPS haptos_ur5e
     LABELS unit)
   target_compile_definitions(ur5e_board_test PRIVATE

@@ -148,7 +148,18 @@ bool FakeController::wait_started() {
   return started_;
 }
 
-void FakeController::send(const FakeSample& s) {
+void FakeController::send(const FakeSample& s) { send_burst({s}); }
+
+void FakeController::send_burst(const std::vector<FakeSample>& samples) {
+  std::vector<std::uint8_t> bytes;
+  for (const FakeSample& s : samples) {
+    const std::vector<std::uint8_t> one = encode(s);
+    bytes.insert(bytes.end(), one.begin(), one.end());
+  }
+  send_all(fd_, bytes.data(), bytes.size());
+}
+
+std::vector<std::uint8_t> FakeController::encode(const FakeSample& s) const {
   PackageBuffer tx{};
   PackageWriter w = begin_data_package(tx, 1);
   const auto put_d = [&w](double x) { put_u64(w, std::bit_cast<std::uint64_t>(x)); };
@@ -175,7 +186,7 @@ void FakeController::send(const FakeSample& s) {
     }
   }
   const std::size_t size = finish_package(w);
-  send_all(fd_, tx.data(), size);
+  return {tx.begin(), tx.begin() + static_cast<std::ptrdiff_t>(size)};
 }
 
 std::vector<std::vector<std::uint8_t>> FakeController::inputs() {

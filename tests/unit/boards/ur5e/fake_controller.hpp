@@ -46,12 +46,15 @@ class FakeController {
   bool wait_started();
   // Sends one data package of the negotiated output recipe.
   void send(const FakeSample& s);
+  // Sends the packages in one write: they arrive together (a held-back burst).
+  void send_burst(const std::vector<FakeSample>& samples);
   // Input packages received so far (their payloads after the recipe id).
   [[nodiscard]] std::vector<std::vector<std::uint8_t>> inputs();
   [[nodiscard]] std::vector<std::string> input_names() const { return input_names_; }
 
  private:
   void serve();
+  [[nodiscard]] std::vector<std::uint8_t> encode(const FakeSample& s) const;
   bool read_package(std::vector<std::uint8_t>& out, int timeout_ms);
 
   FakePolicy policy_;

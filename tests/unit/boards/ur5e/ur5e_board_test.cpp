@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "fake_controller.hpp"
 #include "haptos/boards/ur5e/ieee754.hpp"
@@ -39,6 +41,19 @@ std::string open_error(FakePolicy policy) {
   ur::Ur5eBoard board(config_for(fake, true));
   EXPECT_EQ(board.open(), IoResult::kError);
   return board.last_error();
+}
+
+// Opens the board against the fake and answers package 0 (sample s) in its two sub-cycles.
+void answer_first_package(FakeController& fake, ur::Ur5eBoard& board, const FakeSample& s) {
+  ASSERT_EQ(board.open(), IoResult::kOk) << board.last_error();
+  ASSERT_TRUE(fake.wait_started());
+  fake.send(s);
+  wire::SensorFrame f{};
+  wire::CommandFrame c{};
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_EQ(board.read(f), IoResult::kOk) << board.last_error();
+    ASSERT_EQ(board.write(c), IoResult::kOk);
+  }
 }
 
 TEST(Ur5eBoard, RefusesAControllerWithoutDirectTorque) {
@@ -159,21 +174,16 @@ TEST(Ur5eBoard, AMissedPackageIsASeqGapAndIsCounted) {
 TEST(Ur5eBoard, ALatePackageIsATimeoutInRealTime) {
   FakeController fake(FakePolicy{});
   ur::Ur5eBoard board(config_for(fake, false));
-  ASSERT_EQ(board.open(), IoResult::kOk) << board.last_error();
-  ASSERT_TRUE(fake.wait_started());
   wire::SensorFrame f{};
   wire::CommandFrame c{};
   FakeSample s;
-  fake.send(s);
-  for (int k = 0; k < 2; ++k) {
-    ASSERT_EQ(board.read(f), IoResult::kOk) << board.last_error();
-    ASSERT_EQ(board.write(c), IoResult::kOk);
-  }
+  ASSERT_NO_FATAL_FAILURE(answer_first_package(fake, board, s));
   // Nothing within 3 ms: a timeout; the command of that cycle answers no frame and is not sent.
   EXPECT_EQ(board.read(f), IoResult::kTimeout);
   EXPECT_EQ(board.write(c), IoResult::kOk);
-  EXPECT_EQ(board.stats().late, 1U);
-  EXPECT_NE(std::string(board.last_error()).find("data package late"), std::string::npos);
+  EXPECT_EQ(board.stats().timeouts, 1U);
+  EXPECT_EQ(board.stats().late, 0U);  // nothing newer had arrived: not late by the robot's clock
+  EXPECT_NE(std::string(board.last_error()).find("no data package within 3 ms"), std::string::npos);
   s.t_s += 0.002;
   fake.send(s);
   ASSERT_EQ(board.read(f), IoResult::kOk);
@@ -181,6 +191,77 @@ TEST(Ur5eBoard, ALatePackageIsATimeoutInRealTime) {
   EXPECT_EQ(f.board_status & wire::kBoardStatusLockstep, 0U);
   // The real-time setup input (counter 1) and the one after package 0 (counter 2), no more.
   EXPECT_EQ(board.stats().inputs_sent, 2U);
+}
+
+// Real time: package 1 is held back 10 ms and arrives with packages 2 and 3. However many reads
+// timed out meanwhile (wall clock), the timestamps say two packages were late and none missed;
+// the frame is the newest package's.
+TEST(Ur5eBoard, PackagesArrivingWithANewerOneAreLateInRealTime) {
+  FakeController fake(FakePolicy{});
+  ur::Ur5eBoard board(config_for(fake, false));
+  wire::SensorFrame f{};
+  wire::CommandFrame c{};
+  FakeSample s;
+  ASSERT_NO_FATAL_FAILURE(answer_first_package(fake, board, s));
+  std::thread burst([&fake, s] {
+    constexpr int kHeld_ms = 10;
+    std::this_thread::sleep_for(std::chrono::milliseconds(kHeld_ms));
+    std::vector<FakeSample> v(3, s);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      v[k].t_s += 0.002 * static_cast<double>(k + 1);
+      v[k].q_rad[0] = 0.01 * static_cast<double>(k + 1);
+    }
+    fake.send_burst(v);
+  });
+  IoResult r = IoResult::kTimeout;
+  constexpr int kMaxReads = 1000;  // 3 ms each: far beyond the 10 ms hold
+  for (int i = 0; i < kMaxReads && r == IoResult::kTimeout; ++i) {
+    r = board.read(f);
+    if (r == IoResult::kTimeout) {
+      ASSERT_EQ(board.write(c), IoResult::kOk);
+    }
+  }
+  burst.join();
+  ASSERT_EQ(r, IoResult::kOk) << board.last_error();
+  EXPECT_EQ(board.stats().late, 2U);
+  EXPECT_EQ(board.stats().missed, 0U);
+  EXPECT_GE(board.stats().timeouts, 1U);
+  EXPECT_EQ(f.seq, 3U * 2U + 1U);  // package 3, sub-cycle 0
+  EXPECT_EQ(f.q_urad[0], 30'000);
+  EXPECT_NE(std::string(board.last_error()).find("2 data package(s) late"), std::string::npos);
+}
+
+// Lockstep: no wall time passes, so each late package becomes s = 2 stale reads before the
+// newest package's frame (the supervisor's watchdog counts them as in real time); the commands
+// of the stale cycles send nothing.
+TEST(Ur5eBoard, LatePackagesAreStaleCyclesInLockstep) {
+  FakeController fake(FakePolicy{});
+  ur::Ur5eBoard board(config_for(fake, true));
+  wire::SensorFrame f{};
+  wire::CommandFrame c{};
+  FakeSample s;
+  ASSERT_NO_FATAL_FAILURE(answer_first_package(fake, board, s));
+  std::vector<FakeSample> v(4, s);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    v[k].t_s += 0.002 * static_cast<double>(k + 1);
+  }
+  fake.send_burst(v);
+  constexpr int kLate = 3;
+  constexpr int kSubcycles = 2;
+  constexpr std::uint32_t kUntouched = 12345;
+  f.seq = kUntouched;
+  for (int i = 0; i < kLate * kSubcycles; ++i) {
+    EXPECT_EQ(board.read(f), IoResult::kTimeout) << i;
+    EXPECT_EQ(f.seq, kUntouched);  // the frame is left as it was
+    ASSERT_EQ(board.write(c), IoResult::kOk);
+  }
+  ASSERT_EQ(board.read(f), IoResult::kOk) << board.last_error();
+  EXPECT_EQ(f.seq, 4U * 2U + 1U);
+  EXPECT_EQ(f.t_ns, 8'000'000U);
+  EXPECT_EQ(board.stats().late, 3U);
+  EXPECT_EQ(board.stats().missed, 0U);
+  EXPECT_EQ(board.stats().timeouts, 0U);
+  EXPECT_EQ(board.stats().inputs_sent, 1U);  // after package 0 only, not after the stale cycles
 }
 
 TEST(Ur5eBoard, ProtectiveStopAndReleasedDeadmanReachTheFrame) {
@@ -223,7 +304,19 @@ TEST(Ur5eSpec, ParsesHostPortAndOptions) {
   EXPECT_EQ(c.deadman_input, 3U);
   EXPECT_FALSE(ur::parse_ur5e_spec("127.0.0.1,turbo=1", c, e));
   EXPECT_STREQ(e.data(),
-               "ur5e@: unknown option 'turbo=1' (known: upload=PORT, base=0..40, deadman=0..63, opto=PORT)");
+               "ur5e@: unknown option 'turbo=1' (known: upload=PORT, base=0..40, deadman=0..63, "
+               "opto=PORT|/dev/PATH)");
+  c = {};
+  ASSERT_TRUE(ur::parse_ur5e_spec("127.0.0.1,opto=/dev/ttyACM0", c, e)) << e.data();
+  EXPECT_STREQ(c.opto_device.data(), "/dev/ttyACM0");
+  EXPECT_EQ(c.opto_port, 0U);
+  c = {};
+  ASSERT_TRUE(ur::parse_ur5e_spec("127.0.0.1,opto=49152", c, e)) << e.data();
+  EXPECT_EQ(c.opto_port, 49152U);
+  EXPECT_EQ(c.opto_device[0], '\0');
+  const std::string long_path = "127.0.0.1,opto=/dev/" + std::string(ur::kOptoDevice_B, 'x');
+  EXPECT_FALSE(ur::parse_ur5e_spec(long_path.c_str(), c, e));
+  EXPECT_NE(std::string(e.data()).find("ur5e@: bad value in 'opto=/dev/xx"), std::string::npos);
   EXPECT_FALSE(ur::parse_ur5e_spec("127.0.0.1,base=41", c, e));
   EXPECT_STREQ(e.data(), "ur5e@: bad value in 'base=41'");
   EXPECT_FALSE(ur::parse_ur5e_spec("1.2.3:5", c, e));

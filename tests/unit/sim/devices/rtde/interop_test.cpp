@@ -113,9 +113,24 @@ TEST(RtdeInterop, AQuietFirmwareTripsTheWatchdogInRealTime) {
   ServerThread s(rt::ServerOptions{.port = 0});
   ur::Ur5eBoard board(board_config(s.port(), false));
   ASSERT_EQ(board.open(), IoResult::kOk) << board.last_error();
-  for (int i = 0; i < 20; ++i) {
-    cycle(board, {}, true);
+  // Twenty answered cycles. On a loaded machine a read may time out (3 ms, real time); it answers
+  // nothing and leaves the sub-cycle as it was, so go on until the last frame was a package's
+  // second sub-cycle (even seq): the reads below must each wait for a package.
+  wire::SensorFrame w{};
+  int answered = 0;
+  constexpr int kMaxWarmupReads = 200;
+  for (int i = 0; i < kMaxWarmupReads && (answered < 20 || w.seq % 2U != 0U); ++i) {
+    if (board.read(w) == IoResult::kOk) {
+      ++answered;
+    }
+    wire::CommandFrame c{};
+    c.n_joints = 6;
+    c.mode = wire::CommandMode::kTorque;
+    c.amp_enable_mask = 0x3F;
+    ASSERT_EQ(board.write(c), IoResult::kOk) << board.last_error();
   }
+  ASSERT_GE(answered, 20);
+  ASSERT_EQ(w.seq % 2U, 0U);
   wire::SensorFrame f{};
   int packages = 0;
   for (; packages < 100 && (f.board_status & wire::kBoardFaultProtectiveStop) == 0U; ++packages) {

@@ -76,6 +76,11 @@ TEST(UrScenario, ReadsEverySection) {
   EXPECT_EQ(s.faults[0].kind, rt::UrFaultKind::kPacketLoss);
   EXPECT_EQ(s.faults[0].packets, 4U);
   EXPECT_EQ(s.expect.fault.value_or(""), "sequence-gap");
+  const rt::UrScenario late =
+      rt::parse_ur_scenario(replace(kGood, "kind = \"packet-loss\"", "kind = \"late-packets\""), "s.toml");
+  ASSERT_EQ(late.faults.size(), 1U);
+  EXPECT_EQ(late.faults[0].kind, rt::UrFaultKind::kLatePackets);
+  EXPECT_EQ(late.faults[0].packets, 4U);
   ASSERT_EQ(s.expect.track.size(), 1U);
   EXPECT_DOUBLE_EQ(s.expect.track[0].ep_rms_max_mm.value_or(0.0), 2.0);
 }
@@ -89,7 +94,10 @@ TEST(UrScenario, EachBadInputNamesItsPlace) {
             "s.toml:21:11: fault[0].packets: 0 is outside [1, 1000]");
   EXPECT_EQ(error_of(replace(kGood, "kind = \"packet-loss\"", "kind = \"meteor\"")),
             "s.toml:19:8: fault[0].kind: unknown fault 'meteor' (known: packet-loss, "
-            "protective-stop, deadman-release)");
+            "late-packets, protective-stop, deadman-release)");
+  EXPECT_EQ(error_of(replace(replace(kGood, "kind = \"packet-loss\"", "kind = \"late-packets\""),
+                             "packets = 4", "packets = 51")),
+            "s.toml:21:11: fault[0].packets: 51 is outside [1, 50]");
   EXPECT_EQ(error_of(replace(kGood, "t_s = 2.0", "t_s = 0.5")),
             "s.toml:16:7: hand.path[1].t_s: waypoint times must increase");
   EXPECT_EQ(error_of(replace(kGood, "q0_rad = [0.0, -1.9, 1.4, -1.07, -0.785, 0.0]",

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "haptos/boards/ft/rdt_record.hpp"
+#include "haptos/boards/ft/running_tare.hpp"
 #include "haptos/wire/sensor_frame.hpp"
 
 namespace haptos::boards::ft {
@@ -39,8 +40,7 @@ struct FtConfig {
 struct FtDriverState {
   bool have_record = false;
   bool bias_requested = false;  // a tare is being averaged over the next fresh records
-  std::uint32_t bias_records = 0;  // fresh records summed into the tare so far
-  std::array<std::int64_t, 2 * kFtAxes> bias_sum_counts{};  // Fx Fy Fz Tx Ty Tz
+  RunningTare<2 * kFtAxes> tare{};  // the fresh records summed so far: Fx Fy Fz Tx Ty Tz
   std::uint32_t last_rdt_sequence = 0;
   std::uint32_t lost_records = 0;   // sum of sequence gaps
   std::uint32_t stale_records = 0;  // duplicates / reordered records dropped

@@ -19,6 +19,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "haptos/boards/ft/running_tare.hpp"
 #include "haptos/fx/q.hpp"
 #include "haptos/fx/rotation.hpp"
 #include "haptos/fx/vec.hpp"
@@ -112,7 +113,7 @@ struct OptoDriverState {
   std::uint32_t bad_frames = 0;  // checksum or header failures
   std::uint16_t last_counter = 0;
   std::uint32_t lost_samples = 0;  // counter gaps
-  std::array<std::int64_t, kOptoAxes> bias_sum_milli{};  // Σ (reading - gravity), mN and mN·m
+  RunningTare<kOptoAxes> tare{};  // Σ (reading - gravity), mN and mN·m, of the first samples
   std::array<std::int32_t, kOptoAxes> offset_milli{};    // the mean, once `samples` reaches N
 };
 

@@ -33,6 +33,7 @@ struct RtdeClient {
   std::size_t rx_B = 0;
   std::size_t consumed_B = 0;  // bytes of the package last returned, dropped on the next receive
   PackageBuffer tx{};
+  PackageBuffer newest{};          // rtde_receive_newest's package
   TextMessage last_message{};      // the controller's last text message
   std::uint64_t messages_seen = 0;
   std::array<char, kClientError_B> error{};
@@ -50,6 +51,14 @@ struct RtdeClient {
 // messages and data packages that arrive first.
 [[nodiscard]] ClientResult rtde_request(RtdeClient& c, std::size_t n_B, PackageType reply_type,
                                         int timeout_ms, PackageView& reply) noexcept;
+// The newest data package: waits up to timeout_ms for a first one, then takes, without waiting,
+// every further data package the stream already holds. The robot owns the clock (rtde.md §5: it
+// always sends its newest sample and never re-sends): a data package read while a later one has
+// already arrived is late, however the wall clock went. superseded counts the data packages
+// passed over for a later one; the view points into c.newest. Text messages in between are recorded and
+// skipped, as are stray replies.
+[[nodiscard]] ClientResult rtde_receive_newest(RtdeClient& c, int timeout_ms, PackageView& out,
+                                               std::uint32_t& superseded) noexcept;
 void rtde_close(RtdeClient& c) noexcept;
 
 // Sends `text` to ipv4:port over a fresh TCP connection and closes it: how a URScript program is

@@ -12,8 +12,12 @@
 // time: released 1/rate_Hz apart) — and the mean of the s commands goes out as one input package
 // after the last of them, within the robot's 2 ms cycle. seq and t_ns come from the controller's
 // `timestamp`: a package the controller skipped shows as a seq gap of s per package (the
-// supervisor's sequence check), a package that does not arrive within kLateTimeout makes read()
-// return kTimeout (a stale cycle for the communication watchdog) and is counted as late.
+// supervisor's sequence check). A package is late when a newer one has already arrived by the
+// time it is read (rtde_receive_newest: the robot's clock decides, not ours); the board uses the
+// newest and counts the rest as late. In real time a read that sees nothing within kLateTimeout
+// returns kTimeout (a stale cycle for the communication watchdog, counted as a timeout); in
+// lockstep, where no wall time passes, each late package becomes s stale reads (kTimeout) before
+// the newest package's frames, so the supervisor's watchdog sees the same stale cycles.
 #pragma once
 
 #include <array>
@@ -72,9 +76,11 @@ struct Ur5eBoardConfig {
   std::uint16_t upload_port = 0;      // 30001/30002: send the URScript program there; 0: do not
   std::uint32_t deadman_input = 0;    // actual_digital_input_bits bit of the handle's dead-man
   std::uint16_t opto_port = 0;        // the OptoForce DAQ's UDP port on HOST (opto_link.hpp); 0: none
+  std::array<char, kOptoDevice_B> opto_device{};  // or its serial device; empty: none
 };
 
-// Parses "HOST[:PORT][,upload=PORT][,base=N][,deadman=BIT][,opto=PORT]" (after "ur5e@").
+// Parses "HOST[:PORT][,upload=PORT][,base=N][,deadman=BIT][,opto=PORT|/dev/PATH]" (after
+// "ur5e@"); opto= takes a UDP port or, starting with '/', a serial device.
 // false with a one-line error otherwise.
 [[nodiscard]] bool parse_ur5e_spec(const char* spec, Ur5eBoardConfig& out,
                                    std::array<char, kClientError_B>& error) noexcept;
@@ -83,7 +89,8 @@ struct Ur5eBoardConfig {
 struct Ur5eBoardStats {
   std::uint64_t packages = 0;     // data packages received
   std::uint64_t missed = 0;       // packages the controller's timestamp says never came
-  std::uint64_t late = 0;         // reads that timed out waiting (real time)
+  std::uint64_t late = 0;         // packages read after a newer one had arrived (timestamps)
+  std::uint64_t timeouts = 0;     // reads that saw no package within kLateTimeout (real time)
   std::uint64_t inputs_sent = 0;  // input packages sent
   std::uint32_t echo_lag = 0;     // packages since the script last echoed our counter
   ControllerVersion version{};
@@ -130,6 +137,8 @@ class Ur5eBoard final : public Board {
   bool have_package_ = false;
   bool echo_seen_ = false;
   bool read_ok_ = false;  // the last read() delivered a frame that write() may answer
+  bool unread_ = false;   // a package is decoded whose first frame has not gone out yet
+  std::uint32_t stale_pending_ = 0;  // lockstep: stale reads due before that frame (late packages)
   // The last package, converted.
   std::int64_t t0_ns_ = 0;
   std::int64_t t_ns_ = 0;

@@ -44,6 +44,7 @@ struct ServerOptions {
 struct ServerStats {
   std::uint64_t steps = 0;
   std::uint64_t data_sent = 0;
+  std::uint64_t data_held = 0;  // data packages sent late (Delivery::kHold)
   std::uint64_t inputs_received = 0;
   std::uint64_t connections = 0;
   std::uint64_t dropped_not_reading = 0;
@@ -53,11 +54,16 @@ struct ServerStats {
 
 // Called after every controller step (logging, tests); the controller is consistent then.
 using StepHook = std::function<void(const Ur5eController&)>;
+// What becomes of one cycle's data packages (the scenario runner's faults).
+enum class Delivery : std::uint8_t {
+  kSend,      // as usual
+  kWithhold,  // lost: never sent, the clients see a gap in `timestamp`
+  kHold,      // late: queued and sent just before the next package that is sent, in one burst
+};
 // Called after every controller step, before the data packages go out, with the controller to
 // change (the scenario runner: the hand's wrench for the next cycle, the dead-man input, faults).
-// Returns false to withhold this cycle's data packages (a lost package: the clients see a gap in
-// `timestamp`; in lockstep the next step follows at once, no input being due).
-using ScenarioHook = std::function<bool(Ur5eController&)>;
+// Withheld and held cycles expect no input: in lockstep the next step follows at once.
+using ScenarioHook = std::function<Delivery(Ur5eController&)>;
 
 class RtdeServer {
  public:
@@ -88,7 +94,7 @@ class RtdeServer {
   void handle_data(Session& s, const ur::PackageView& p);
   void send_package(Session& s, std::size_t n_B);
   void send_text(Session& s, const std::string& text, ur::MessageLevel level);
-  void send_data(Session& s);
+  void send_data(Session& s, bool hold = false);
   void flush(Session& s);
   void drop(Session& s, const std::string& why);
   void step();

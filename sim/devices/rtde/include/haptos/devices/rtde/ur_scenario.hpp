@@ -45,12 +45,12 @@ struct UrPush {
   bool spring = true;  // false: the force alone (the hand no longer follows the path)
 };
 
-enum class UrFaultKind : std::uint8_t { kPacketLoss, kProtectiveStop, kDeadmanRelease };
+enum class UrFaultKind : std::uint8_t { kPacketLoss, kLatePackets, kProtectiveStop, kDeadmanRelease };
 
 struct UrFault {
   UrFaultKind kind = UrFaultKind::kPacketLoss;
   double t_s = 0.0;
-  std::uint32_t packets = 1;   // packet-loss: data packages withheld
+  std::uint32_t packets = 1;   // packet-loss: data packages withheld; late-packets: held back
   double duration_s = 0.0;     // deadman-release: how long the switch is let go
 };
 
