@@ -8,6 +8,7 @@
 #include "haptos/robot/forward_kinematics.hpp"
 #include "haptos/robot/inverse_dynamics.hpp"
 #include "haptos/robot/jacobian.hpp"
+#include "haptos/safety/command_shaping.hpp"
 #include "haptos/safety/wire_units.hpp"
 
 namespace haptos::runtime {
@@ -139,7 +140,8 @@ void servo_step(const ServoModel& model, ServoData& data, const wire::SensorFram
                        model.robot,
                        model.robot != nullptr ? &data.robot : nullptr,
                        model.estimator.rate_Hz,
-                       safety::torque_enabled(data.supervisor.state)};
+                       safety::torque_enabled(data.supervisor.state),
+                       safety::field_torque(model.limits, checked)};
     tool->step(in, data.tool, data.tau_tool_Nm);
   }
 

@@ -48,6 +48,17 @@ JointArray<QTorque> singularity_torque(const SafetyLimits& limits,
   return tau;
 }
 
+JointArray<QTorque> field_torque(const SafetyLimits& limits, const SupervisorInput& in) noexcept {
+  JointArray<QTorque> tau = singularity_torque(limits, in.singularity);
+  for (std::size_t j = 0; j < kMaxJoints; ++j) {
+    if (j >= limits.n_joints) {
+      break;
+    }
+    tau[j] += soft_limit_torque(limits.joints[j], in.q_rad[j], in.qd_rad_per_s[j]);
+  }
+  return tau;
+}
+
 JointArray<QTorque> saturate_and_rate_limit(const SafetyLimits& limits,
                                             const JointArray<QTorque>& tau_Nm,
                                             const JointArray<QTorque>& tau_last_Nm) noexcept {

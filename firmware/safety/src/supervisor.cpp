@@ -43,14 +43,13 @@ bool docked(const SafetyLimits& limits, const SupervisorInput& in) {
 // consecutive cycles. The values name the first joint over the limit in the tripping cycle.
 void check_overload(const SafetyLimits& limits, SupervisorData& data, const SupervisorInput& in,
                     const JointArray<QTorque>& tau_tool_Nm) {
+  const std::size_t n = limits.n_joints < kMaxJoints ? limits.n_joints : kMaxJoints;
   std::size_t over = kMaxJoints;
-  for (std::size_t j = 0; j < kMaxJoints; ++j) {
-    if (j >= limits.n_joints) {
-      break;
-    }
+  for (std::size_t j = 0; j < n; ++j) {
     const QTorque limit = limits.joints[j].tau_overload_Nm;
-    if (over == kMaxJoints && limit > QTorque::zero() && fx::abs(tau_tool_Nm[j]) > limit) {
+    if (limit > QTorque::zero() && fx::abs(tau_tool_Nm[j]) > limit) {
       over = j;
+      break;
     }
   }
   data.overload_cycles = over == kMaxJoints ? 0U : data.overload_cycles + 1U;
@@ -140,14 +139,13 @@ void transition(const SafetyLimits& limits, SupervisorData& data, const Supervis
 JointArray<QTorque> shaped_command(const SafetyLimits& limits, const SupervisorData& data,
                                    const SupervisorInput& in,
                                    const JointArray<QTorque>& tau_tool_Nm) {
-  const JointArray<QTorque> tau_sing = singularity_torque(limits, in.singularity);
+  const JointArray<QTorque> field = field_torque(limits, in);
   JointArray<QTorque> tau{};
   for (std::size_t j = 0; j < kMaxJoints; ++j) {
     if (j >= limits.n_joints) {
       break;
     }
-    const QTorque field = soft_limit_torque(limits.joints[j], in.q_rad[j], in.qd_rad_per_s[j]);
-    tau[j] = fx::mul<QTorque>(tau_tool_Nm[j] + field + tau_sing[j], data.ramp);
+    tau[j] = fx::mul<QTorque>(tau_tool_Nm[j] + field[j], data.ramp);
   }
   return saturate_and_rate_limit(limits, tau, data.tau_last_Nm);
 }

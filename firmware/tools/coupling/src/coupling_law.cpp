@@ -1,9 +1,9 @@
 #include "haptos/tools/coupling/coupling_law.hpp"
 
+#include "haptos/fx/accum.hpp"
 #include "haptos/fx/dls.hpp"
 #include "haptos/fx/status.hpp"
 #include "haptos/robot/mass_inverse.hpp"
-#include "haptos/robot/rotation_error.hpp"
 
 namespace haptos::tools::coupling {
 namespace {
@@ -72,7 +72,20 @@ void arm_terms(const robot::RobotModel& model, const robot::RobotData& data,
       out.minv_jt(j, c) = x[j];
     }
   }
-  out.gamma = fx::matmul<QGamma>(wj, out.minv_jt);
+  // Γ_i = W J X̂ = W J B⁻¹ (W J)ᵀ is symmetric: its lower triangle (21 of 36 dot products), each
+  // rounded once as matmul does, mirrored. The triangles differ only by the rounding of X̂; the
+  // mirror makes Γ̂ exactly symmetric, as the LDLᵀ (which reads the lower triangle) and the damped
+  // solve's Γ̂ Γ̂ᵀ = Γ̂² take it.
+  for (std::size_t r = 0; r < kCartesianDim; ++r) {
+    for (std::size_t c = 0; c <= r; ++c) {
+      fx::Accum<robot::QJac::kFracBits + QMinvJt::kFracBits> acc;
+      for (std::size_t k = 0; k < kMaxJoints; ++k) {
+        acc.add_product(wj(r, k), out.minv_jt(k, c));
+      }
+      out.gamma(r, c) = fx::round<QGamma>(acc);
+      out.gamma(c, r) = out.gamma(r, c);
+    }
+  }
 
   // w = s C q̇ + μ q̇ - τ_ext (τ_ext = Jᵀ h plus joint-space external torques); then
   // Â = W J B⁻¹ w - W J̇ q̇ = X̂ᵀ w - W J̇ q̇ (eq. 3.34; B is symmetric, so no second solve).
@@ -104,10 +117,12 @@ fx::Vec<kCartesianDim, QError> constraint_error(const robot::Pose& T1, const rob
                                                 const CouplingOffsets& o) noexcept {
   fx::Vec<kCartesianDim, QError> e;
   const robot::Vec3<robot::QPos> ep = T2.p_m - (T1.p_m + o.dp_base_m);
-  // R_e = R2 (R1 ΔR)ᵀ: its quaternion is Q2 ⊗ Q_d⁻¹ with Q_d = quat(R1 ΔR).
-  const fx::Quat q2 = fx::to_quaternion(T2.R);
-  const fx::Quat qd = fx::to_quaternion(fx::compose(T1.R, o.dR));
-  const fx::Vec3_Q30 eps = robot::rotation_error(q2, qd);
+  // R_e = R2 (R1 ΔR)ᵀ, whose quaternion is Q2 ⊗ Q_d⁻¹ with Q_d = quat(R1 ΔR): the error of
+  // robot::rotation_error(Q2, Q_d) (eq. 3.27). Formed as a matrix, it takes one conversion (one
+  // square root) instead of two and a quaternion product; to_quaternion's η >= 0 is the short way.
+  const fx::Rot3 r_e = fx::matmul_transposed<fx::Q30>(T2.R, fx::compose(T1.R, o.dR));
+  const fx::Quat q_e = fx::to_quaternion(r_e);
+  const fx::Vec3_Q30 eps{q_e.x, q_e.y, q_e.z};
   for (std::size_t r = 0; r < kLinearRows; ++r) {
     e[r] = fx::convert<QError>(ep[r]);
     e[kLinearRows + r] = fx::mul_int(fx::convert<QError>(eps[r]), kErrorScale);

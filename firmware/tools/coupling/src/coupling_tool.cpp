@@ -52,6 +52,16 @@ void anchor(const ToolInput& in, const coupling::VirtualArmConfig& cfg, std::int
   cs.offsets = coupling::offsets_from(real.T_base_tool, cs.arm.T_base_tool);
 }
 
+void add_field_torque(const robot::RobotModel& model, const JointArray<QTorque>& field_Nm,
+                      JointArray<QTorque>& tau_ext_Nm) noexcept {
+  for (std::size_t j = 0; j < robot::kMaxJoints; ++j) {
+    if (j >= model.n_joints) {
+      break;
+    }
+    tau_ext_Nm[j] += field_Nm[j];
+  }
+}
+
 void write_words(const coupling::CouplingSolution& sol,
                  const fx::Vec<robot::kCartesianDim, coupling::QError>& e, const CouplingState& cs,
                  const coupling::VirtualContact& contact, ToolState& state) noexcept {
@@ -150,6 +160,11 @@ void coupling_tool_cycle(const ToolInput& in, ToolState& state, JointArray<QTorq
   const robot::Wrench h1 = hand_wrench_at_tool(in);
   JointArray<QTorque> tau_ext1{};
   coupling::constraint_torque(model, real.J_base_tool, h1, false, tau_ext1);
+  // The supervisor's soft-limit and singularity fields act on the real arm too (it adds them after
+  // this tool): a known external torque of eq. 3.34's τ_ext1, so the constraint force carries them
+  // to the virtual arm and both arms stop at the field together. Left out, the real arm stops
+  // while the virtual one goes on through q5 = 0 or q3 = 0 (sim/scenarios/ur5e/free-space-*.toml).
+  add_field_torque(model, in.tau_field_Nm, tau_ext1);
 
   // 2. The virtual arm at its state, with its wall and stops.
   coupling::VirtualContact contact;

@@ -7,6 +7,7 @@
 // entry.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -45,10 +46,14 @@ constexpr SolveStatus dls_solve(const Mat<M, N, Q<kFg>>& gamma, const Vec<M, Q<k
   static_assert(M <= kMaxDim && N <= kMaxDim, "dls_solve: up to kMaxDim");
   constexpr int kGramFracBits = 2 * kFg;
   x = Vec<N, QOut>{};
-  // Equilibrate A = Γ Γᵀ + ρ² I = P S P as in spd.hpp, from the exact diagonal sums.
+  // Equilibrate A = Γ Γᵀ + ρ² I = P S P as in spd.hpp, from the exact diagonal sums, which are
+  // kept for S's diagonal: each Gram entry is formed once, and only the lower triangle (A is
+  // symmetric).
   detail::RowExp<M> e{};
+  std::array<Accum<kGramFracBits>, M> diag{};
   for (std::size_t i = 0; i < M; ++i) {
-    const int bits = detail::accum_bit_width(detail::gram_entry(gamma, i, i, rho));
+    diag[i] = detail::gram_entry(gamma, i, i, rho);
+    const int bits = detail::accum_bit_width(diag[i]);
     if (bits == 0) {
       detail::raise(Status::kSingular);
       return SolveStatus::kNotPositiveDefinite;
@@ -59,7 +64,8 @@ constexpr SolveStatus dls_solve(const Mat<M, N, Q<kFg>>& gamma, const Vec<M, Q<k
   for (std::size_t i = 0; i < M; ++i) {
     for (std::size_t j = 0; j <= i; ++j) {
       const int shift = kGramFracBits - detail::kSpdTopBits + e[i] + e[j];
-      s(i, j) = Q30::from_raw(detail::round_accum(detail::gram_entry(gamma, i, j, rho), shift));
+      s(i, j) = Q30::from_raw(
+          detail::round_accum(i == j ? diag[i] : detail::gram_entry(gamma, i, j, rho), shift));
     }
   }
   const SolveStatus st = detail::cholesky_in_place(s, pivot_min_rel);

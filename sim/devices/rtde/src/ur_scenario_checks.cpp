@@ -28,7 +28,10 @@ std::string latched_names(std::uint32_t bits) {
   std::string out;
   for (std::uint16_t code = 1; code <= safety::kFaultCodeLast; ++code) {
     if (((bits >> (code - 1U)) & 1U) != 0U) {
-      out += (out.empty() ? "" : ",") + ur_fault_name(code);
+      if (!out.empty()) {
+        out += ',';
+      }
+      out += ur_fault_name(code);
     }
   }
   return out.empty() ? "none" : out;

@@ -14,6 +14,7 @@ void constant_tool_step(const ToolInput& in, ToolState& state,
   ++memory.cycles_since_selected;
   state.words[kWordCycles] = static_cast<std::int32_t>(memory.cycles_since_selected);
   state.words[kWordTorqueOn] = in.torque_on ? 1 : 0;
+  state.words[kWordWristField] = safety::to_micro(in.tau_field_Nm[kWristJoint]);
   QTorque tau = safety::from_wire<QTorque>(state.params[0], safety::kMicroPerUnit);
   if (state.params[1] != 0) {
     tau = QTorque::max() + QTorque::max();

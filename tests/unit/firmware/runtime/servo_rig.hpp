@@ -56,6 +56,7 @@ struct ConstantToolMemory {
 };
 inline constexpr std::size_t kWordCycles = 0;    // cycles stepped since the tool was selected
 inline constexpr std::size_t kWordTorqueOn = 1;  // ToolInput::torque_on of this cycle
+inline constexpr std::size_t kWordWristField = 2;  // ToolInput::tau_field_Nm of the wrist, µN·m
 
 void constant_tool_step(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm) noexcept;
 

@@ -18,6 +18,8 @@ constexpr std::int32_t kTool_uNm = 2'000'000;
 constexpr std::int32_t kTorqueRounding_uNm = 2;
 constexpr std::int32_t kRateStep_uNm = 1'000'000;  // 1000 N·m/s at 1 kHz
 constexpr std::int32_t kTorqueMax_uNm = 50'000'000;
+// Cycles for a 2 N·m field to pass the rate limit (kRateStep_uNm per cycle) after the ramp.
+constexpr int kFieldSettleCycles = 5;
 
 TEST(ServoScenario, BootsIntoIdleWithAmpsOff) {
   Rig rig;
@@ -223,6 +225,26 @@ TEST(ServoScenario, SafeStopCutsTorqueAndNeedsAReset) {
   rig.control(wire::ControlCommand::kResetFaults, ~0U);
   rig.step();
   EXPECT_EQ(rig.state(), SafetyState::kIdle);
+}
+
+// servo_step hands the tool the supervisor's field of this cycle (ToolInput::tau_field_Nm), and
+// the supervisor adds it once: with the tool commanding nothing, the wrist's command is that
+// field, 20 N·m/rad x (0.2 - 0.1) rad = 2 N·m pushing q5 away from 0.
+TEST(ServoScenario, TheToolIsToldTheFieldTheSupervisorAddsOnce) {
+  Rig rig;
+  rig.q_rad[kWristJoint] = 0.1;  // inside the wrist field's soft band, outside its hard one
+  rig.select_tool(kConstantToolId);
+  rig.arm_to_active();
+  for (int k = 0; k < kFieldSettleCycles; ++k) {
+    rig.step();  // past the rate limit's climb
+  }
+  const wire::CommandFrame& cmd = rig.step();
+  const std::int32_t told_uNm = rig.data.tool.words[kWordWristField];
+  constexpr double kField_Nm = kSingularityGain_Nm_per_rad * (kSingularitySoft_rad - 0.1);
+  // q5 arrives as whole encoder counts: one count of q5 times the field's gain.
+  const double tol_Nm = kSingularityGain_Nm_per_rad * count_rad(kWristJoint);
+  EXPECT_NEAR(told_uNm * 1e-6, kField_Nm, tol_Nm);
+  EXPECT_EQ(cmd.tau_uNm[kWristJoint], told_uNm);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "haptos/safety/command_shaping.hpp"
 #include "haptos/safety/event_log.hpp"
 #include "haptos/safety/supervisor.hpp"
+#include "haptos/safety/wire_units.hpp"
 
 namespace haptos::safety {
 namespace {
@@ -48,6 +49,14 @@ SupervisorInput good_input(std::uint64_t cycle) {
   in.workspace_checked = true;
   in.p_base_tool_m = {{QPos::from_double(0.1), QPos::zero(), QPos::from_double(0.5)}};
   return in;
+}
+
+// Boot, then arm: with no ramp configured the supervisor is active after cycle 1.
+void arm_to_active(const SafetyLimits& l, SupervisorData& d, wire::CommandFrame& cmd) {
+  const JointArray<QTorque> none{};
+  supervisor_step(l, d, good_input(0), none, cmd);
+  supervisor_request(d, Request::kArm);
+  supervisor_step(l, d, good_input(1), none, cmd);
 }
 
 TEST(Supervisor, WorkspaceBoxTripsWhenTheToolLeavesIt) {
@@ -133,6 +142,80 @@ TEST(CommandShaping, SaturationThenRateLimit) {
     last = saturate_and_rate_limit(l, want, last);
   }
   EXPECT_NEAR(last[0].to_double(), 10.0, 1e-5);  // saturated at tau_max
+}
+
+// The fields servo_step hands to the tool (ToolInput::tau_field_Nm) are exactly what the
+// supervisor adds: each joint's soft-limit field plus the singularity fields.
+TEST(CommandShaping, FieldTorqueIsTheSoftLimitPlusTheSingularityFields) {
+  SafetyLimits l = limits();
+  SingularityLimit& wrist = l.singularity[index_of(SingularityMeasureId::kWrist)];
+  wrist.soft = QSingularity::from_double(0.2);
+  wrist.hard = QSingularity::from_double(0.05);
+  wrist.gain_Nm = QSingularityGain::from_double(20.0);
+  SupervisorInput in = good_input(1);
+  in.q_rad[0] = QJointPos::from_double(1.05);  // 0.05 rad past the soft max
+  in.qd_rad_per_s[0] = QJointVel::from_double(0.1);
+  SingularityMeasure& m = in.singularity.measures[index_of(SingularityMeasureId::kWrist)];
+  m.enabled = true;
+  m.value = QSingularity::from_double(0.1);
+  m.gradient_per_rad[1] = QSingularity::one();
+  const JointArray<QTorque> field = field_torque(l, in);
+  // Joint 0: -100 N·m/rad x 0.05 rad - 5 N·m·s/rad x 0.1 rad/s; joint 1: 20 x (0.2 - 0.1) x 1.
+  constexpr double kTol_Nm = 1e-5;  // a few Q19 LSBs (1.9e-6 N·m) of the products
+  EXPECT_NEAR(field[0].to_double(), -5.5, kTol_Nm);
+  EXPECT_NEAR(field[1].to_double(), 2.0, kTol_Nm);
+  const JointArray<QTorque> sing = singularity_torque(l, in.singularity);
+  for (std::size_t j = 0; j < kJoints; ++j) {
+    EXPECT_EQ(field[j], sing[j] + soft_limit_torque(l.joints[j], in.q_rad[j], in.qd_rad_per_s[j]));
+  }
+}
+
+// Active, no ramp: the command is the tool's torque plus the field, the field added once (a tool
+// that knows the field must not add it; the supervisor does).
+TEST(Supervisor, CommandIsTheToolTorquePlusTheFieldOnce) {
+  const SafetyLimits l = limits();
+  SupervisorData d;
+  wire::CommandFrame cmd;
+  JointArray<QTorque> tau{};
+  arm_to_active(l, d, cmd);
+  ASSERT_EQ(d.state, SafetyState::kActive);
+  SupervisorInput in = good_input(2);
+  in.q_rad[0] = QJointPos::from_double(1.002);  // field -0.2 N·m: inside one cycle's rate limit
+  tau[0] = QTorque::from_double(0.1);
+  supervisor_step(l, d, in, tau, cmd);
+  const JointArray<QTorque> field = field_torque(l, in);
+  EXPECT_EQ(cmd.tau_uNm[0], to_micro(tau[0] + field[0]));
+  EXPECT_NEAR(cmd.tau_uNm[0] * 1e-6, -0.1, 1e-5);
+}
+
+// The overload check names the first joint over its limit and counts consecutive cycles.
+TEST(Supervisor, OverloadNamesTheFirstJointOver) {
+  SafetyLimits l = limits();
+  l.overload_cycles_max = 1;
+  for (JointLimits& j : l.joints) {
+    j.tau_overload_Nm = QTorque::from_double(1.0);
+  }
+  SupervisorData d;
+  wire::CommandFrame cmd;
+  JointArray<QTorque> tau{};
+  arm_to_active(l, d, cmd);
+  ASSERT_EQ(d.state, SafetyState::kActive);
+  tau[0] = QTorque::from_double(2.0);
+  tau[1] = QTorque::from_double(3.0);
+  supervisor_step(l, d, good_input(2), tau, cmd);
+  EXPECT_EQ(d.state, SafetyState::kActive);  // one cycle over: not yet
+  supervisor_step(l, d, good_input(3), tau, cmd);
+  EXPECT_EQ(d.state, SafetyState::kFault);
+  EventRecord r;
+  bool found = false;
+  while (pop_event(d.log, r)) {
+    if (r.code == static_cast<std::uint16_t>(FaultCode::kDeviceOverload)) {
+      found = true;
+      EXPECT_EQ(r.values[0], 0);          // joint 0, the first over
+      EXPECT_EQ(r.values[1], 2'000'000);  // µN·m
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST(EventLog, OverwritesTheOldestWhenFullAndCountsTheLoss) {

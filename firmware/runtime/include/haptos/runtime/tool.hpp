@@ -51,6 +51,12 @@ struct ToolInput {
   // commands is discarded: a tool with its own dynamics (a virtual object the hand moves) follows
   // the measured handle instead of integrating forces nobody feels.
   bool torque_on = false;
+  // The supervisor's repelling fields this cycle at the estimated state (soft joint limits and
+  // singularities, safety::field_torque, before the arming ramp and the saturation). The
+  // supervisor adds them to the tool's command after the tool: a tool must not add them itself,
+  // but a law that predicts the arm's motion (the coupling's eq. 3.34) counts them as a known
+  // external torque on the arm. Zero without a supervisor field active.
+  JointArray<QTorque> tau_field_Nm{};
 };
 
 // Bytes of private, persistent state per tool (a virtual mechanism's own state, filters): zeroed on

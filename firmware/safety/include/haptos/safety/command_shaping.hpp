@@ -22,7 +22,15 @@ namespace haptos::safety {
 [[nodiscard]] JointArray<QTorque> singularity_torque(const SafetyLimits& limits,
                                                      const SingularityInput& s) noexcept;
 
-// |τ_j| <= tau_max_j, then |τ_j - τ_last_j| <= tau_rate_max_j * period. Returns the new command.
+// Both fields of one cycle, before the arming ramp and the saturation: the soft-limit field of
+// every joint plus the singularity fields, from the supervisor's own input. servo_step evaluates it
+// before the tool and hands it over (runtime::ToolInput::tau_field_Nm), so a law that predicts the
+// arm's motion counts it as a known external torque; the supervisor evaluates it again after the
+// tool and adds it itself (the tool never adds it: it would act twice).
+[[nodiscard]] JointArray<QTorque> field_torque(const SafetyLimits& limits,
+                                               const SupervisorInput& in) noexcept;
+
+// |τ_j| <= tau_max_j, then |τ_j - τ_last_j| <= tau_rate_max_j * period. Returns the shaped command.
 [[nodiscard]] JointArray<QTorque> saturate_and_rate_limit(const SafetyLimits& limits,
                                                           const JointArray<QTorque>& tau_Nm,
                                                           const JointArray<QTorque>& tau_last_Nm) noexcept;

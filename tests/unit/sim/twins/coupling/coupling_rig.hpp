@@ -77,6 +77,12 @@ struct CouplingRig {
   runtime::JointArray<runtime::QTorque> tau{};
   double t_s = 0.0;
   int flagged_cycles = 0;  // cycles whose tool step raised an fx flag
+  // The supervisor's repelling fields (safety::field_torque), evaluated at the measured state as
+  // servo_step does; empty: none. Their torque drives the plant on top of the tool's command, and
+  // the tool is told of them (ToolInput::tau_field_Nm) when field_known.
+  std::function<runtime::JointArray<runtime::QTorque>(const runtime::EstimatorData&)> field;
+  bool field_known = true;
+  runtime::JointArray<runtime::QTorque> tau_field{};
 
   CouplingRig(const model::JointVector& q0, const std::function<void(runtime::ToolState&)>& params)
       : twin(model::load_robot(std::string(HAPTOS_MODELS_DIR) + "/ur5e.drive.toml")),
@@ -139,6 +145,10 @@ struct CouplingRig {
     in.robot_data = &rd;
     in.rate_Hz = kRate_Hz;
     in.torque_on = torque_on;
+    tau_field = field ? field(est) : runtime::JointArray<runtime::QTorque>{};
+    if (field_known) {
+      in.tau_field_Nm = tau_field;
+    }
     runtime::JointArray<runtime::QTorque> out{};
     // servo_step clears the sticky word before the tool and faults on any flag after it: the tool
     // must raise none (counted here over the run).
@@ -157,7 +167,8 @@ struct CouplingRig {
     plant::PlantInput pin;
     pin.tau_motor_Nm = model::JointVector::Zero(twin.n_joints);
     for (int j = 0; j < twin.n_joints; ++j) {
-      pin.tau_motor_Nm[j] = torque_on ? tau[static_cast<std::size_t>(j)].to_double() : 0.0;
+      const auto k = static_cast<std::size_t>(j);
+      pin.tau_motor_Nm[j] = torque_on ? tau[k].to_double() + tau_field[k].to_double() : 0.0;
     }
     // The hand acts continuously (its damper on the UR5e's light wrist needs it): its wrench is
     // re-evaluated every kHandSubsteps-th of the period, the command held (ZOH) over all of them.

@@ -5,6 +5,8 @@
 //   1. the real arm's B1 (crba, factor), C1 q̇1 and J̇1 q̇1 at the estimated state (FK, J1 and g1
 //      come from servo_step); h1 = the filtered F/T wrench moved to the tool point (seed 002 §5.4:
 //      the hand's wrench, offset, drift and the handle's weight removed by the sensor driver);
+//      τ_ext1 = J1ᵀ h1 + the supervisor's fields (ToolInput::tau_field_Nm: the supervisor adds
+//      them to the command after the tool, so the law counts them as known and never adds them);
 //   2. the virtual arm's kinematics and dynamics at its state, its wall and joint-stop forces;
 //   3. e, ẏ, A1, A2, Γ and u (eq. 3.21, 3.34);
 //   4. τ1 = -J1ᵀ u + the gravity tool's compensation of the real arm (gravity_tool.hpp), the
@@ -137,7 +139,10 @@ static_assert(sizeof(CouplingMemory) <= runtime::kToolMemoryBytes, "the virtual 
 
 // How the virtual arm's later substeps of a servo period get B2 and C2 q̇2: held from the first
 // (what the tool runs; virtual_arm.hpp states the approximation) or renewed at each (the exact
-// ZOH of eq. 4.2 at h = 1 ms, for the benchmark's before/after and the tests' bound).
+// ZOH of eq. 4.2 at h = 1 ms). kRenewed is in the firmware only for coupling_bench
+// (tests/bench/firmware), which times both cycles in one binary; the tool never selects it, and
+// the held cycle's accuracy is bounded against the exact ZOH by the double twin
+// (CouplingSubsteps.HeldDynamicsAgainstTheExactZoh), not through this switch.
 enum class SubstepDynamics : std::uint8_t { kHeld, kRenewed };
 
 void coupling_tool_cycle(const ToolInput& in, ToolState& state, JointArray<QTorque>& tau_Nm,
