@@ -1,5 +1,6 @@
 #include "haptos/robot/mass_inverse.hpp"
 
+#include "haptos/fx/ldlt_shared.hpp"
 #include "joint_frame.hpp"
 
 namespace haptos::robot {
@@ -9,9 +10,9 @@ fx::SolveStatus mass_factor(const RobotModel& model, RobotData& data) {
   const std::size_t n = detail::joint_count(model);
   switch (n) {
     case kArmJoints:
-      return fx::ldlt_factor_leading(data.M_kg_m2, fx::Dim<kArmJoints>{}, data.M_ldlt);
+      return fx::ldlt_factor_with_l(data.M_kg_m2, fx::Dim<kArmJoints>{}, data.M_ldlt);
     case kPositionerJoints:
-      return fx::ldlt_factor_leading(data.M_kg_m2, fx::Dim<kPositionerJoints>{}, data.M_ldlt);
+      return fx::ldlt_factor_with_l(data.M_kg_m2, fx::Dim<kPositionerJoints>{}, data.M_ldlt);
     default:
       return fx::ldlt_factor_leading(data.M_kg_m2, n, data.M_ldlt);
   }

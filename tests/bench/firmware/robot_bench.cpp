@@ -46,6 +46,7 @@ namespace {
 
 namespace robot = haptos::robot;
 namespace model = haptos::model;
+namespace fx = haptos::fx;
 
 constexpr std::size_t kStates = 256;  // a power of two: the index wraps with a mask
 constexpr std::uint64_t kSeed = 20240603;
@@ -118,6 +119,18 @@ void set_fixed(robot::RobotData& data, const State& s) {
 }
 
 const robot::DynamicsTerms kRigid{true, true, true, false, false, false};
+
+// Per state: M and the torques tau = M q̈ + ... (the right-hand side of minv_v), untimed.
+std::vector<robot::RobotData> mass_states(const Robot& r, const robot::RobotModel& fm) {
+  std::vector<robot::RobotData> datas(kStates);
+  for (std::size_t k = 0; k < kStates; ++k) {
+    set_fixed(datas[k], r.states[k]);
+    robot::joint_transforms(fm, datas[k]);
+    robot::crba(fm, datas[k]);
+    robot::inverse_dynamics(fm, datas[k]);
+  }
+  return datas;
+}
 
 void register_robot(const Robot& r) {
   const std::string name = r.fixed->name;
@@ -247,19 +260,35 @@ void register_robot(const Robot& r) {
 
   // M⁻¹ v: the matrices are computed once per state outside the timing; v = M q̈ - like torques.
   add("minv_v", "fixed", [&r, &fm](benchmark::State& st) {
-    std::vector<robot::RobotData> datas(kStates);
-    for (std::size_t k = 0; k < kStates; ++k) {
-      set_fixed(datas[k], r.states[k]);
-      robot::joint_transforms(fm, datas[k]);
-      robot::crba(fm, datas[k]);
-      robot::inverse_dynamics(fm, datas[k]);
-    }
+    std::vector<robot::RobotData> datas = mass_states(r, fm);
     robot::JointArray<robot::QJointAcc> x{};
     std::size_t k = 0;
     for (auto _ : st) {
       robot::RobotData& d = datas[k++ & (kStates - 1)];
       robot::mass_factor(fm, d);
       robot::joint_acceleration(fm, d, d.tau_Nm, x);
+      benchmark::DoNotOptimize(x);
+    }
+  });
+  // The previous kernel, beside it: ldlt.hpp's per-row exponents and block floating point solve
+  // (what mass_factor and mass_solve ran before fx/ldlt_shared.hpp), on the same states.
+  add("minv_v", "fixed_rowexp", [&r, &fm](benchmark::State& st) {
+    std::vector<robot::RobotData> datas = mass_states(r, fm);
+    robot::JointArray<robot::QJointAcc> x{};
+    std::size_t k = 0;
+    const bool six = fm.n_joints == robot::kArmJoints;
+    for (auto _ : st) {
+      robot::RobotData& d = datas[k++ & (kStates - 1)];
+      if (six) {
+        static_cast<void>(fx::ldlt_factor_leading(d.M_kg_m2, fx::Dim<robot::kArmJoints>{},
+                                                  d.M_ldlt));
+        static_cast<void>(fx::ldlt_solve(d.M_ldlt, d.tau_Nm, fx::Dim<robot::kArmJoints>{}, x));
+      } else {
+        static_cast<void>(fx::ldlt_factor_leading(d.M_kg_m2,
+                                                  fx::Dim<robot::kPositionerJoints>{}, d.M_ldlt));
+        static_cast<void>(
+            fx::ldlt_solve(d.M_ldlt, d.tau_Nm, fx::Dim<robot::kPositionerJoints>{}, x));
+      }
       benchmark::DoNotOptimize(x);
     }
   });

@@ -202,11 +202,14 @@ inline constexpr std::array<std::uint16_t, kReciprocalTableSize> kReciprocalSeed
 
 template <std::size_t N>
 struct LdltFactor {
-  Mat<N, N, Q30> c;           // C = L D, lower triangle (upper zero); D_i = c(i, i)
+  // C = L D, lower triangle; D_i = c(i, i). Upper triangle zero, or L_ji as raw Q26 in c(i, j)
+  // for i < j when factored with the multipliers (fx/ldlt_shared.hpp: ldlt_factor_with_l).
+  Mat<N, N, Q30> c;
   std::array<int, N> exp2{};  // A = P C D⁻¹ Cᵀ P with P = diag(2^exp2_i) (spd.hpp)
   std::array<detail::PivotReciprocal, N> d_inv{};  // 1 / D_i
   std::size_t n = N;  // the factored leading block; c, exp2 and d_inv are zero past it
   SolveStatus status = SolveStatus::kNotPositiveDefinite;  // kOk once factored
+  bool l_upper = false;  // the upper triangle holds Lᵀ, every entry below 32 (ldlt_factor_with_l)
 };
 
 namespace detail {
@@ -223,7 +226,13 @@ inline constexpr std::size_t kBlockStorage<N, Dim<kN>> = kN;
 // negative (e_i + e_j <= 32 - F for int32 diagonals) and therefore exact.
 // n is a std::size_t or a Dim<k> (bfp.hpp: for_each_index): the same arithmetic either way. The
 // factor is built in local arrays (registers for a Dim) and stored once at the end.
-template <std::size_t N, int kF, typename Count>
+// With kWithL (fx/ldlt_shared.hpp) the multipliers L_ji are also stored above the diagonal in
+// Q26 (kLUpperFracBits) and f.l_upper says whether all fit an int32; C, exp2 and d_inv are the
+// same bits either way.
+inline constexpr int kLUpperFracBits = 26;  // |L| < 32
+inline constexpr int kLUpperBits = 31;      // |L_ji raw| < 2^31
+
+template <std::size_t N, int kF, typename Count, bool kWithL = false>
 [[nodiscard]] HAPTOS_FX_FLATTEN constexpr SolveStatus ldlt_scaled(const Mat<N, N, Q<kF>>& a,
                                                                   Count n, LdltFactor<N>& f,
                                                                   Q30 pivot_min_rel) noexcept {
@@ -268,6 +277,7 @@ template <std::size_t N, int kF, typename Count>
   const std::int64_t floor_q60 = std::int64_t{top} * pivot_min_rel.raw;
   std::array<std::int32_t, B * B> c{};  // C = L D, lower triangle, row-major
   std::array<PivotReciprocal, B> d_inv{};
+  std::array<std::int64_t, kWithL ? B * B : 1> l{};  // L in Q30, lower triangle (kWithL)
   SolveStatus st = SolveStatus::kOk;
   const bool factored = for_each_index_while(n, [&](auto i) HAPTOS_FX_INLINE {
     std::array<std::int64_t, B> l_row{};  // L_ik = C_ik / D_k, Q30 in int64
@@ -280,6 +290,9 @@ template <std::size_t N, int kF, typename Count>
       l_row[j] = mul_reciprocal(acc, d_inv[j]);
       c[i * B + j] = saturate(round_q60_to_q30(acc));
     });
+    if constexpr (kWithL) {
+      for_each_index(i, [&](auto j) HAPTOS_FX_INLINE { l[i * B + j] = l_row[j]; });
+    }
     std::int64_t pivot_q60 = s60[i * B + i];
     for_each_index(i, [&](auto k) HAPTOS_FX_INLINE {
       pivot_q60 = sub_product(pivot_q60, l_row[k], c[i * B + k]);
@@ -305,10 +318,17 @@ template <std::size_t N, int kF, typename Count>
   // Every entry of the storage once, element by element (the local arrays are zero past the
   // block and above the diagonal): no bulk clear or copy first, which a PC runs as microcoded
   // string instructions that cost more than a 3x3 factorisation.
+  std::uint64_t l_bits = 0;
   for_each_index(Dim<N>{}, [&](auto i) HAPTOS_FX_INLINE {
     constexpr bool kRowInBlock = decltype(i)::value < B;
     for_each_index(Dim<N>{}, [&](auto j) HAPTOS_FX_INLINE {
-      if constexpr (kRowInBlock && decltype(j)::value < B) {
+      constexpr bool kUpper = decltype(j)::value > decltype(i)::value;
+      if constexpr (kWithL && kUpper && kRowInBlock && decltype(j)::value < B) {
+        // L_ji (j > i: zero past a run-time block, whose rows past n are zero)
+        const std::int64_t l26 = round_shift(l[j * B + i], kQ30Bits - kLUpperFracBits);
+        l_bits |= magnitude(l26);
+        f.c(i, j) = Q30::from_raw(static_cast<std::int32_t>(l26));
+      } else if constexpr (kRowInBlock && decltype(j)::value < B) {
         f.c(i, j) = Q30::from_raw(c[i * B + j]);
       } else {
         f.c(i, j) = Q30{};
@@ -322,15 +342,17 @@ template <std::size_t N, int kF, typename Count>
       f.d_inv[i] = PivotReciprocal{};
     }
   });
+  f.l_upper = kWithL && static_cast<int>(std::bit_width(l_bits)) <= kLUpperBits;
   return SolveStatus::kOk;
 }
 
-template <std::size_t N, int kF, typename Count>
+template <std::size_t N, int kF, typename Count, bool kWithL = false>
 constexpr SolveStatus ldlt_factor_count(const Mat<N, N, Q<kF>>& a, Count n, LdltFactor<N>& f,
                                         Q30 pivot_min_rel) noexcept {
   static_assert(N <= kMaxDim, "ldlt_factor: up to kMaxDim");
   f.n = n;
-  f.status = detail::ldlt_scaled(a, n, f, pivot_min_rel);  // stores all of f when it succeeds
+  f.l_upper = false;
+  f.status = detail::ldlt_scaled<N, kF, Count, kWithL>(a, n, f, pivot_min_rel);  // stores all of f when it succeeds
   if (f.status != SolveStatus::kOk) {
     f.c = Mat<N, N, Q30>{};
     f.exp2 = std::array<int, N>{};

@@ -2,7 +2,7 @@
 # 1e5 fixed-seed inputs with the bound its header documents, plus the edges (saturation and the
 # sticky word, division by zero, domains, failed solves). Each prints its measured maximum errors
 # ("fx measured: ...").
-foreach(part q sqrt trig atan2 exp accum vec_mat rotation solve ldlt)
+foreach(part q sqrt trig atan2 exp accum vec_mat rotation solve ldlt ldlt_shared)
   haptos_test(fx_${part}_test SOURCES ${part}_test.cpp DEPS haptos::shared LABELS unit)
 endforeach()
 

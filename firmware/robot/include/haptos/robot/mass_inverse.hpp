@@ -1,11 +1,14 @@
-// M⁻¹ v through M = L D Lᵀ, with the fixed-point core's LDLᵀ (fx/ldlt.hpp: no square roots, block
-// floating point, so the answer keeps its relative accuracy whatever the units and the condition
-// of M).
+// M⁻¹ v through M = L D Lᵀ, with the fixed-point core's LDLᵀ (fx/ldlt.hpp: no square roots, rows
+// scaled by powers of two, so the answer keeps its relative accuracy whatever the units and the
+// condition of M). For the shipped robots' 3 and 6 joints the factor also keeps L and the solve
+// substitutes through it in one fixed scale (fx/ldlt_shared.hpp), falling back to ldlt.hpp's
+// block-floating-point solve when a system outgrows that scale.
 #pragma once
 
 #include <cstddef>
 
 #include "haptos/fx/ldlt.hpp"
+#include "haptos/fx/ldlt_shared.hpp"
 #include "haptos/fx/q.hpp"
 #include "haptos/fx/vec.hpp"
 #include "haptos/robot/robot_data.hpp"
@@ -34,9 +37,9 @@ fx::SolveStatus mass_solve(const RobotModel& model, const RobotData& data,
   // v and x are solved in place, without a copy into an fx::Vec and back (ldlt.hpp).
   switch (data.M_ldlt.n) {  // the same solution, in loops unrolled for the shipped robots' sizes
     case kArmJoints:
-      return fx::ldlt_solve(data.M_ldlt, v, fx::Dim<kArmJoints>{}, x);
+      return fx::ldlt_solve_with_l(data.M_ldlt, v, fx::Dim<kArmJoints>{}, x);
     case kPositionerJoints:
-      return fx::ldlt_solve(data.M_ldlt, v, fx::Dim<kPositionerJoints>{}, x);
+      return fx::ldlt_solve_with_l(data.M_ldlt, v, fx::Dim<kPositionerJoints>{}, x);
     default:
       return fx::ldlt_solve(data.M_ldlt, v, x);
   }
