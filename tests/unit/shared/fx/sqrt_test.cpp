@@ -1,5 +1,6 @@
 // sqrt and reciprocal: correctly rounded (<= 0.5 LSB) against double over 1e5 random arguments
-// spanning every magnitude, plus the domain and division-by-zero edges.
+// spanning every magnitude, the integer root exact over the whole 64-bit word, plus the domain and
+// division-by-zero edges.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -59,6 +60,33 @@ TEST_F(FxSqrtTest, SqrtEdges) {
   clear_sticky();
   EXPECT_EQ(sqrt<Q30>(Q16::from_int(16)), Q30::max());  // 4 does not fit Q30
   EXPECT_EQ(sticky(), Status::kOverflow);
+}
+
+// The integer root under every sqrt: floor(sqrt(n)) and n - root^2 exactly, checked by the
+// defining inequalities root^2 <= n < (root + 1)^2 in 128-bit arithmetic, for log-uniform 64-bit
+// n, every perfect square k^2 with its neighbours k^2 - 1 and k^2 + 1, and the top of the range.
+TEST_F(FxSqrtTest, IntegerRootIsExactOverTheWholeWord) {
+  const auto check = [](std::uint64_t n) {
+    const detail::IsqrtResult r = detail::isqrt_floor(n);
+    const auto root = static_cast<unsigned __int128>(r.root);
+    ASSERT_LE(root * root, n) << n;
+    ASSERT_GT((root + 1U) * (root + 1U), n) << n;
+    ASSERT_EQ(r.rem, n - r.root * r.root) << n;
+  };
+  Rng rng(kSeed);
+  constexpr int kWordBits = 64;
+  for (int i = 0; i < kSamples; ++i) {
+    check(rng() >> (rng() % kWordBits));
+    const std::uint64_t k = rng() >> (kWordBits / 2 + rng() % (kWordBits / 2));
+    check(k * k);
+    check(k * k + 1U);
+    if (k > 0) {
+      check(k * k - 1U);
+    }
+  }
+  check(0);
+  check(~std::uint64_t{0});
+  check(std::uint64_t{0xFFFFFFFF} * 0xFFFFFFFF);
 }
 
 TEST_F(FxSqrtTest, ReciprocalIsCorrectlyRounded) {
