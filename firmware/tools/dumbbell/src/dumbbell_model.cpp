@@ -29,8 +29,8 @@ constexpr std::int64_t kNanoPerUnit = 1'000'000'000;  // g·mm² per kg·m²
 constexpr int kInvFrac = QInvInertia::kFracBits;
 // |M_r⁻¹| entries are kept below 2^30 raw (4096 1/(kg·m²)): half the format, room for rounding.
 // (Q18 since session 5: Q20's 1024 refused dumbbells below 81 g, the floor the stability sweep
-// reached; Q18 admits 20 g, below the parameters' 30 g floor, and still resolves the default
-// dumbbell's largest entry, about 7 1/(kg·m²), to 5e-7.)
+// reached; Q18 admits 21 g of the default geometry, and still resolves the default dumbbell's
+// largest entry, about 7 1/(kg·m²), to 5e-7.)
 constexpr int kInvLimitBits = 30;
 constexpr int kMantissaBits = 31;
 // R / L bound: keeps the rolling coefficients R / L and It R / L inside their Q28 / Q26 formats.

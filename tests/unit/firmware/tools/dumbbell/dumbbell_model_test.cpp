@@ -76,7 +76,7 @@ TEST(DumbbellModel, WireChecks) {
   bad.wheel_radius_mm = 300;  // R > 2 L with L = 100
   bad.shaft_length_mm = 100;
   EXPECT_FALSE(dumbbell_wire_ok(bad));
-  bad = w;  // 30 g on 30 mm wheels: M_r ≈ 1.2e-5 kg·m², its inverse beyond ±4096
+  bad = w;  // 3 g on 30 mm wheels: M_r ≈ 1.2e-6 kg·m², its inverse beyond ±4096
   bad.shaft_mass_g = kMassMin_g;
   bad.wheel1_mass_g = kMassMin_g;
   bad.wheel2_mass_g = kMassMin_g;
@@ -87,27 +87,34 @@ TEST(DumbbellModel, WireChecks) {
   EXPECT_FALSE(dumbbell_wire_ok(bad));
 }
 
-// The lightest dumbbell of the default geometry (every part at the 10 g floor, wheels locked: the
-// stability sweep's floor) fits QInvInertia since it is Q18: M_r = m0 r²/2 + 2 mw R²/2 + m R²
-// (r 20 mm, R 100 mm, m 30 g) = 2e-6 + 1e-4 + 3e-4 = 4.02e-4 kg·m², its inverse 2487.6 1/(kg·m²),
-// beyond Q20's 1024. Tolerance: M_r is exact in g·mm² (Q28 rounding 3.7e-9 kg·m², 9e-6 relative) plus the
-// division's half LSB of Q18 (1.9e-6): 0.03 1/(kg·m²).
+// The lightest dumbbell of the default geometry the locked-wheel format admits (the stability
+// sweep's floor, its 0.6 / 0.2 / 0.2 split): M_r = m0 r²/2 + 2 mw R²/2 + m R² (r 20 mm, R 100 mm)
+// must stay at or above 2^-12 kg·m² (QInvInertia Q18 kept below 2^30 raw: 4096 1/(kg·m²)).
+// 13 + 4 + 4 g: 2.6e-6 + 4e-5 + 2.1e-4 = 2.526e-4 kg·m², inverse 3958.8, admitted; 12 + 4 + 4 g:
+// 2.424e-4, inverse 4125, refused, so 21 g is the floor. Tolerance: M_r is exact in g·mm² (Q28
+// rounding 3.7e-9 kg·m², 1.5e-5 relative: 0.06) plus the division's half LSB of Q18 (1.9e-6): 0.07.
 TEST(DumbbellModel, LightestLockedDumbbellFitsTheInverseFormat) {
+  constexpr std::int32_t kShaft_g = 13;
+  constexpr std::int32_t kWheel_g = 4;
   DumbbellWire w;
-  w.shaft_mass_g = kMassMin_g;
-  w.wheel1_mass_g = kMassMin_g;
-  w.wheel2_mass_g = kMassMin_g;
+  w.shaft_mass_g = kShaft_g;
+  w.wheel1_mass_g = kWheel_g;
+  w.wheel2_mass_g = kWheel_g;
   w.wheels_free = 0;
   ASSERT_TRUE(dumbbell_wire_ok(w));
   const DumbbellParams p = dumbbell_params(w);
   constexpr double kShaftR_m = 0.02;
   constexpr double kWheelR_m = 0.1;
-  constexpr double kPart_kg = 0.01;
-  const double Mr_kg_m2 = kPart_kg * kShaftR_m * kShaftR_m / 2.0 +
-                          2.0 * kPart_kg * kWheelR_m * kWheelR_m / 2.0 +
-                          3.0 * kPart_kg * kWheelR_m * kWheelR_m;
-  EXPECT_NEAR(p.Mr_inv(0, 0).to_double(), 1.0 / Mr_kg_m2, 0.03);
+  constexpr double kGramsPerKg = 1000.0;
+  const double m0 = kShaft_g / kGramsPerKg;
+  const double mw = kWheel_g / kGramsPerKg;
+  const double Mr_kg_m2 = m0 * kShaftR_m * kShaftR_m / 2.0 + 2.0 * mw * kWheelR_m * kWheelR_m / 2.0 +
+                          (m0 + 2.0 * mw) * kWheelR_m * kWheelR_m;
+  EXPECT_NEAR(p.Mr_inv(0, 0).to_double(), 1.0 / Mr_kg_m2, 0.07);
   EXPECT_GT(p.Mr_inv(0, 0).to_double(), 1024.0) << "refused by the Q20 format before session 5";
+  DumbbellWire lighter = w;
+  lighter.shaft_mass_g = kShaft_g - 1;  // 20 g: the inverse, 4125, leaves the kept range
+  EXPECT_FALSE(dumbbell_wire_ok(lighter));
 }
 
 // Force-free flight over 10 s: T is invariant under the splitting; in fixed point it moves only by

@@ -100,9 +100,11 @@ inline constexpr std::int32_t kBoxHalfDefault_mm = 300;
 inline constexpr std::int32_t kBetaMaxDefault_mrad = 1'200;  // 69°: cβ >= 0.36
 inline constexpr std::int32_t kSubstepsDefault = 1;
 
-// Ranges: they keep every inertia below 8 kg·m² (Q28) and the rolling M_r⁻¹ inside ±2048; a
-// combination whose M_r⁻¹ does not fit (a very light dumbbell on large wheels) is refused.
-inline constexpr std::int32_t kMassMin_g = 10;
+// Ranges: they keep every inertia below 8 kg·m² (Q28) and the rolling M_r⁻¹ inside ±4096; a
+// combination whose M_r⁻¹ does not fit (a very light dumbbell on large wheels) is refused. The
+// per-part floor is 1 g (10 g before session 6): the format, not the table, decides how light a
+// dumbbell can be (21 g of the default geometry, dumbbell_model_test.cpp).
+inline constexpr std::int32_t kMassMin_g = 1;
 inline constexpr std::int32_t kMassMax_g = 20'000;
 inline constexpr std::int32_t kLengthMin_mm = 1;
 inline constexpr std::int32_t kLengthMax_mm = 600;  // any dimension's wire range
