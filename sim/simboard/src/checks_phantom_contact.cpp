@@ -8,7 +8,9 @@
 //                               plant's (q, q̇) of the step the cycle answered|, contact phases  <=
 //   release_s                   (input) the hand lets go: the dynamic object's free decay starts
 //   omega_error_percent         |ω_n fitted to φ(t) after release_s − √(k/m)| / √(k/m)           <=
-//   zeta_error_percent          |ζ fitted − b / (2√(km))| / ζ                                     <=
+//   zeta_error_percent          |ζ fitted − b / (2√(km))| / ζ, ζ from the slope of successive
+//                               half-cycle extrema with the device's constant friction separated
+//                               (twins/phantom/decay_fit.hpp)                                   <=
 //   texture_peak_error_percent  |the peak of the spectrum of the card's joint-2 torque in
 //                               [f/2, 2f] − f| / f, f the preset's texture frequency            <=
 //   roughness_error_percent     |Σ|f_T| / Σ μ·load·|Ẋ_t| − 1| over the cycles sliding faster than
@@ -228,7 +230,10 @@ void check_contact(const scenario::Scenario& s, const RunTrace& trace,
       CheckResult r = bound("phantom_dynamic_zeta",
                             enough ? std::abs(fit.zeta - zeta) / zeta * kPercent : kPercent,
                             *zeta_limit, "%");
-      r.detail += " (zeta " + std::to_string(fit.zeta) + " vs " + std::to_string(zeta) + ")";
+      // The device's residual friction the fit separated (decay_fit.hpp): x_c and k x_c.
+      r.detail += " (zeta " + std::to_string(fit.zeta) + " vs " + std::to_string(zeta) +
+                  "; friction offset x_c " + std::to_string(fit.coulomb_offset / kMicro) +
+                  " um = " + std::to_string(fit.coulomb_offset * obj.k_N_per_m / kMilli) + " mN)";
       out.push_back(r);
     }
   }

@@ -1,7 +1,11 @@
 // Compute per servo cycle of the PHANToM tools (issue 9: <= 2 µs on the host): each tool's step
 // alone at a state in contact with the seed plane (so the contact tool runs its constrained
 // Lagrangian, surface and compensation), the whole servo_step with it, and the board's register
-// traffic (read + write through MmioPort into a memory window).
+// traffic (read + write through MmioPort into a memory window). The guidance tool runs in each
+// of its modes (argument `mode`, guidance_tool.hpp): 0–2 free-motion eq. 15 (+ the path field),
+// 3 and 4 on the plane, where the contact pose puts the tip in phase b and every cycle runs the
+// force–position control of 003 eq. 16–17 (CRBA, mass factorisation, constrained Lagrangian,
+// projector); the counter `phase` is the tool's contact phase after the run.
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -65,6 +69,11 @@ void tool_step(benchmark::State& state, const runtime::ToolEntry& tool,
     tool.step(in, ts, tau);
     benchmark::DoNotOptimize(tau);
   }
+  // The guidance tool's contact phase at the end (word 12: 0 free, 1 collision, 2 deformation):
+  // shows that modes 3, 4 measured the eq. 16–17 branch.
+  if (&tool == &tp::kPhantomGuidanceTool) {
+    state.counters["phase"] = ts.words[tp::kGuidancePhase];
+  }
 }
 
 void BM_PhantomContactStatic(benchmark::State& s) {
@@ -76,7 +85,8 @@ void BM_PhantomContactDynamicTexture(benchmark::State& s) {
       {{tp::kParamObject, 1}, {tp::kParamStiffness_N_per_m, 128}, {tp::kParamSurfacePreset, 3}});
 }
 void BM_PhantomGuidance(benchmark::State& s) {
-  tool_step(s, tp::kPhantomGuidanceTool, {{tp::kParamMode, tp::kGuidanceModeBoth}});
+  tool_step(s, tp::kPhantomGuidanceTool,
+            {{tp::kParamMode, static_cast<std::int32_t>(s.range(0))}});
 }
 void BM_PhantomFree(benchmark::State& s) {
   tool_step(s, tp::kPhantomFreeTool, {});
@@ -132,7 +142,9 @@ void BM_PhantomBoardCycle(benchmark::State& state) {
 BENCHMARK(BM_PhantomFree);
 BENCHMARK(BM_PhantomContactStatic);
 BENCHMARK(BM_PhantomContactDynamicTexture);
-BENCHMARK(BM_PhantomGuidance);
+BENCHMARK(BM_PhantomGuidance)
+    ->ArgName("mode")
+    ->DenseRange(tp::kGuidanceModePid, tp::kGuidanceModeStroke);
 BENCHMARK(BM_PhantomServoStepContact);
 BENCHMARK(BM_PhantomBoardCycle);
 

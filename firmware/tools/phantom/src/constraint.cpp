@@ -53,11 +53,16 @@ QPhiRate rate_of(const fx::Vec<3, QJac>& J_phi, const robot::RobotData& data) {
   return fx::round<QPhiRate>(acc);
 }
 
+// φ from sin/cos of q2 and q2 + q3 (shared by seed_plane_phi and seed_plane's J_φ, J̇_φ q̇).
+QPos plane_phi(const fx::SinCos& sc2, const fx::SinCos& sc3, QPos y0_m) {
+  return kL2 - fx::mul<QPos>(kL2, sc3.cos) + fx::mul<QPos>(kL1, sc2.sin) - y0_m;
+}
+
 void seed_plane(const ConstraintParams& c, const robot::RobotData& data, ConstraintEval& e) {
   const QJointPos q3 = data.q[1] + data.q[2];
   const fx::SinCos sc2 = fx::sincos(data.q[1]);
   const fx::SinCos sc3 = fx::sincos(q3);
-  e.phi_m = seed_plane_phi(data.q, c.level_m);
+  e.phi_m = plane_phi(sc2, sc3, c.level_m);
   const QJac l2s3 = fx::mul<QJac>(kL2, sc3.sin);
   e.J_phi = {{QJac::zero(), fx::mul<QJac>(kL1, sc2.cos) + l2s3, l2s3}};
   const QJointVel qd2 = data.qd[1];
@@ -106,9 +111,7 @@ void sphere(const ConstraintParams& c, const robot::RobotData& data, ConstraintE
 }  // namespace
 
 QPos seed_plane_phi(const JointArray<QJointPos>& q_rad, QPos y0_m) noexcept {
-  const fx::SinCos sc2 = fx::sincos(q_rad[1]);
-  const fx::SinCos sc3 = fx::sincos(q_rad[1] + q_rad[2]);
-  return kL2 - fx::mul<QPos>(kL2, sc3.cos) + fx::mul<QPos>(kL1, sc2.sin) - y0_m;
+  return plane_phi(fx::sincos(q_rad[1]), fx::sincos(q_rad[1] + q_rad[2]), y0_m);
 }
 
 ConstraintEval evaluate_constraint(const ConstraintParams& c,

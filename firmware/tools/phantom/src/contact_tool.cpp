@@ -133,8 +133,11 @@ void contact_tool_step(const ToolInput& in, ToolState& state,
   for (std::size_t j = 0; j < kPhantomJoints; ++j) {
     rd.qd[j] = mem.velocity.qd_rad_per_s[j];
   }
-  robot::jacobian_dot_qd(*in.robot, rd);
-  const ConstraintEval e = evaluate_constraint(constraint_params(p), rd);
+  const ConstraintParams constraint = constraint_params(p);
+  if (constraint.shape != Shape::kSeedPlane) {  // the seed plane's J̇_φ q̇ is closed-form
+    robot::jacobian_dot_qd(*in.robot, rd);
+  }
+  const ConstraintEval e = evaluate_constraint(constraint, rd);
   const Phase phase = phase_of(e.phi_m, micro_to_m(p[kEpsilonIndex]));
   if (mem.started && static_cast<std::int32_t>(phase) != mem.phase) {
     ++mem.changes;

@@ -4,7 +4,6 @@
 #include "haptos/fx/sqrt.hpp"
 #include "haptos/robot/crba.hpp"
 #include "haptos/robot/inverse_dynamics.hpp"
-#include "haptos/robot/jacobian_dot.hpp"
 #include "haptos/robot/mass_inverse.hpp"
 #include "haptos/safety/wire_units.hpp"
 #include "haptos/tools/phantom/circle_path.hpp"
@@ -112,16 +111,14 @@ PenPoint teacher_pen(std::int32_t mode, QPos radius, QTurns phase) {
 
 // Eq. 15's sliding PID per joint (scaled by H), updating S_d and the integral.
 JointArray<QTorque> sliding_pid(const ToolInput& in, GuidanceMemory& mem, const ToolState& state,
-                                const JointArray<QJointPos>& q_d, QFraction H,
-                                std::uint32_t rate, std::array<std::int32_t, kPhantomJoints>& dq_urad) {
+                                const JointArray<QJointPos>& q_d, QFraction H, std::uint32_t rate,
+                                QFraction dt, std::array<std::int32_t, kPhantomJoints>& dq_urad) {
   const auto& p = state.params;
   const QGain alpha = QGain::from_int(p[kAlphaIndex]);
   const QGain kp = milli(p[kKpIndex]);
   const QGain kv = milli(p[kKvIndex]);
   const QGain ki = milli(p[kKiIndex]);
   const QGain kd = milli(p[kKdIndex]);
-  const QFraction dt = fx::div<QFraction>(fx::Q<0>::from_raw(1),
-                                          fx::Q<0>::from_raw(static_cast<std::int32_t>(rate)));
   JointArray<QTorque> tau{};
   for (std::size_t j = 0; j < kPhantomJoints; ++j) {
     const QJointVel qd_d = mem.started
@@ -155,10 +152,14 @@ QForce add_path_field(const robot::RobotData& rd, const fx::Vec<3, QPos>& e, QPo
     return QForce::zero();
   }
   const QForce f_field = fx::mul<QForce>(strength_N_per_m, e_norm - allowance);
+  fx::Vec<3, QUnitF> u;  // e / |e|: three divisions, not one per joint and axis
+  for (std::size_t a = 0; a < kAxes; ++a) {
+    u[a] = fx::div<QUnitF>(e[a], e_norm);
+  }
   for (std::size_t j = 0; j < kPhantomJoints; ++j) {
     fx::Accum<QJac::kFracBits + QUnitF::kFracBits> acc;
     for (std::size_t a = 0; a < kAxes; ++a) {
-      acc.add_product(rd.J_base_tool(a, j), fx::div<QUnitF>(e[a], e_norm));
+      acc.add_product(rd.J_base_tool(a, j), u[a]);
     }
     tau[j] -= fx::mul<QTorque>(f_field, fx::round<QJac>(acc));
   }
@@ -252,7 +253,10 @@ void guidance_tool_step(const ToolInput& in, ToolState& state,
                                fx::Q<0>::from_raw(kPermille));
 
   std::array<std::int32_t, kPhantomJoints> dq_urad{};
-  JointArray<QTorque> tau_pid = sliding_pid(in, mem, state, q_d, H, rate, dq_urad);
+  // One cycle, s: one division shared by eq. 15's integral and eq. 17's force integral.
+  const QFraction dt = fx::div<QFraction>(fx::Q<0>::from_raw(1),
+                                          fx::Q<0>::from_raw(static_cast<std::int32_t>(rate)));
+  JointArray<QTorque> tau_pid = sliding_pid(in, mem, state, q_d, H, rate, dt, dq_urad);
   if (mode == kGuidanceModeField) {
     tau_pid = {};
   }
@@ -272,7 +276,7 @@ void guidance_tool_step(const ToolInput& in, ToolState& state,
     for (std::size_t j = 0; j < kPhantomJoints; ++j) {
       rdm.qd[j] = mem.velocity.qd_rad_per_s[j];
     }
-    robot::jacobian_dot_qd(*in.robot, rdm);
+    // The seed plane's J̇_φ q̇ is closed-form (constraint.cpp, from q and q̇): no jacobian_dot_qd().
     ConstraintParams plane;
     plane.shape = Shape::kSeedPlane;
     plane.level_m = kSeedY0;
@@ -284,8 +288,6 @@ void guidance_tool_step(const ToolInput& in, ToolState& state,
     if (phase == Phase::kFree) {
       mem.dF_N_s = QImpulse::zero();  // each contact's force loop starts afresh
     } else {
-      const QFraction dt = fx::div<QFraction>(
-          fx::Q<0>::from_raw(1), fx::Q<0>::from_raw(static_cast<std::int32_t>(rate)));
       constrained = true;
       factored = constrained_guidance(in, mem, ce, tau_pid, pen.press_N, H, dt, state, tau);
     }

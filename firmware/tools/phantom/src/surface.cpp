@@ -92,7 +92,9 @@ SurfaceTorque surface_torque(const SurfaceParams& s, const SurfacePhase& phase,
     const QSpeed v_t = v[a] - fx::mul<QSpeed>(e.n_base[a], v_n);
     f_t[a] = -fx::mul<QForce>(c, v_t);
   }
-  out.tangential_N = fx::sqrt(fx::norm_sq<QForce>(f_t));
+  // |f_T| correctly rounded (fx::norm): sqrt(norm_sq<QForce>) squares in QForce, whose 1.9e-6 N²
+  // step zeroes every |f_T| under 1 mN — Table 1's μ = 0.015 gives tenths of a mN (session 6).
+  out.tangential_N = fx::norm(f_t);
   for (std::size_t j = 0; j < kPhantomJoints; ++j) {
     fx::Accum<QJac::kFracBits + QForce::kFracBits> acc;
     for (std::size_t a = 0; a < kAxes; ++a) {

@@ -164,7 +164,8 @@ TEST(PhantomContactLoop, DynamicObjectAfterReleaseFollowsMassSpringDamper) {
   const double zeta = b / (2.0 * std::sqrt(k * m));
   EXPECT_LT(depth_at_release, -0.003);  // pressed in
   EXPECT_FALSE(left_contact);           // the oscillation stays inside the ε band
-  EXPECT_GE(fit.half_cycles, 6);
+  // The fit's half cycles down to a quarter of the first (decay_fit.hpp): ln 4 / 0.316 + 1 = 5.4.
+  EXPECT_GE(fit.half_cycles, 5);
   EXPECT_NEAR(fit.omega_n_rad_per_s, omega_n, 0.05 * omega_n);
   EXPECT_NEAR(fit.zeta, zeta, 0.05 * zeta);
   RecordProperty("omega_n_measured", std::to_string(fit.omega_n_rad_per_s));

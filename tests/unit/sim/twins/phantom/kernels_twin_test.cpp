@@ -182,6 +182,7 @@ TEST(PhantomKernelsTwin, SurfaceTorquesMatchTwin) {
   std::mt19937 rng(kSeed + 2);
   constexpr std::uint32_t kRate_Hz = 1000;
   double worst = 0.0;
+  double worst_t = 0.0;
   for (std::size_t preset = 2; preset <= 3; ++preset) {
     for (const RoughnessLoad load : {RoughnessLoad::kScripted, RoughnessLoad::kNormalForce}) {
       const SurfaceParams s = surface_params(kSurfacePresets[preset], -1, load, kRate_Hz);
@@ -207,6 +208,10 @@ TEST(PhantomKernelsTwin, SurfaceTorquesMatchTwin) {
         // R = 50 N times a direction cosine resolved to 1e-4 relative in Q30 (its small values
         // near q3 = 0): 5e-4 N.
         ASSERT_NEAR(st.load_N.to_double(), sd_t.load_N, 5e-4) << k;
+        // |f_T| = μ·load·|Ẋ_t|: μ·load in Q16 (7.6e-6 N·s/m) plus μ times the load's 5e-4 N, on
+        // tip speeds under 1 m/s, and three Q19 components: 2e-5 N. (Session 5's sqrt(norm_sq)
+        // squared in Q19 and erred by up to 1 mN below 1 mN.)
+        worst_t = std::max(worst_t, std::abs(st.tangential_N.to_double() - sd_t.tangential_N));
         for (std::size_t j = 0; j < 3; ++j) {
           worst = std::max(worst, std::abs(st.tau_Nm[j].to_double() -
                                            sd_t.tau_Nm[static_cast<Eigen::Index>(j)]));
@@ -217,7 +222,9 @@ TEST(PhantomKernelsTwin, SurfaceTorquesMatchTwin) {
   // The phase accumulator in Q30 turns drifts < 1e-9 turn per step; sines in Q30; torques Q19
   // (1.9e-6): below 2e-5 N·m on values up to 0.3 N·m.
   EXPECT_LT(worst, 2e-5);
+  EXPECT_LT(worst_t, 2e-5);
   RecordProperty("worst_surface_torque_Nm", std::to_string(worst));
+  RecordProperty("worst_tangential_N", std::to_string(worst_t));
 }
 
 TEST(PhantomKernelsTwin, CircleInverseKinematicsMatchesTwinAndFk) {
