@@ -70,6 +70,30 @@ TEST(Render, SameScenesSamePixelsOnACoreContext) {
   EXPECT_EQ(other.render(scene, kWidth_px, kHeight_px).rgb, a.rgb);
 }
 
+// The renderer draws the shadow map again only when a caster, the light or the map changed
+// (renderer.cpp, shadow_key). A small cube moved inside the scene's bounds, so that the shadow
+// camera stays where it was, must cast its shadow where it now is: the renderer that drew the
+// cube at its first place draws the moved scene exactly as a fresh renderer does.
+TEST(Render, ShadowMapFollowsAMovedCaster) {
+  constexpr double kCubeHalf_m = 0.03;
+  Scene scene = primitives_scene();
+  const Bounds bounds = scene_bounds(scene);
+  Shape& cube = scene.shapes.emplace_back();
+  cube.geometry = Box{{kCubeHalf_m, kCubeHalf_m, kCubeHalf_m}};
+  cube.material.color = {0.8f, 0.3f, 0.2f, 1.0f};
+  const Eigen::Vector3d at = bounds.center_m();
+  cube.T_world_shape.translation() = at;
+  const Image first = renderer().render(scene, kWidth_px, kHeight_px);
+  Scene moved = scene;
+  moved.shapes.back().T_world_shape.translation() = at + Eigen::Vector3d(0.05, 0.04, 0.0);
+  ASSERT_EQ(scene_bounds(moved).min_m, scene_bounds(scene).min_m);
+  ASSERT_EQ(scene_bounds(moved).max_m, scene_bounds(scene).max_m);
+  const Image again = renderer().render(moved, kWidth_px, kHeight_px);
+  EXPECT_NE(again.rgb, first.rgb);
+  Renderer fresh;
+  EXPECT_EQ(again.rgb, fresh.render(moved, kWidth_px, kHeight_px).rgb);
+}
+
 // The renderer compiles one mesh program per light count (shaders.cpp): a light of zero colour
 // adds nothing, so the program for one more light, given such a light, must draw the same pixels
 // as the program for the scene's own count. Compares every count from one to the maximum.

@@ -12,6 +12,7 @@
 #include "haptos/tools/phantom/constraint.hpp"
 #include "haptos/tools/phantom/contact_tool.hpp"
 #include "haptos/tools/phantom/guidance_tool.hpp"
+#include "haptos/tools/phantom/stroke_path.hpp"
 #include "haptos/tools/shift/shift_tool.hpp"
 #include "haptos/tools/torus/torus_tool.hpp"
 #include "haptos/twins/shift/pattern_twin.hpp"
@@ -257,10 +258,20 @@ ToolState phantom_contact_state(const std::filesystem::path& models_dir) {
   return s;
 }
 
-// 30 % round the teacher's circle; the trainee 4 mm outside it and 0.03 turn behind.
-ToolState phantom_guidance_state(const std::filesystem::path& models_dir) {
+// 30 % round the teacher's circle; the trainee 4 mm outside it and 0.03 turn behind. On the plane
+// (mode 3) the trainee's tip is pressed kPlaneDepth_m into the plane the circle lies on (phase b,
+// |φ| <= ε = 2 mm), λ = k·depth of the static plane (guidance_tool.hpp: k = 1000 N/m), the
+// teacher's press λ_d from the firmware's circle_pen.
+ToolState guidance_state(const std::filesystem::path& models_dir, const char* golden,
+                         bool on_plane) {
   namespace ph = tools::phantom;
-  ToolState s = state_with(models_dir / "phantom10a.urdf", "tool_phantom_guidance");
+  constexpr double kPlaneDepth_m = 0.0012;
+  ToolState s = state_with(models_dir / "phantom10a.urdf", golden);
+  if (on_plane) {
+    s.model.params.by_tool[ph::kPhantomGuidanceToolId][ph::kParamMode] =
+        ph::kGuidanceModePlaneCircle;
+  }
+  const double depth_m = on_plane ? kPlaneDepth_m : 0.0;
   const auto radius = robot::QPos::from_double(ph::kCircleRadius_m);
   const Eigen::Vector3d centre(ph::circle_centre_m()[0].to_double(),
                                ph::circle_centre_m()[1].to_double(),
@@ -275,7 +286,8 @@ ToolState phantom_guidance_state(const std::filesystem::path& models_dir) {
   for (int k = 0; k <= kTrail; ++k) {
     const double turns = kTurns * k / kTrail;
     const Eigen::Vector3d on = at(std::max(0.0, turns - kLag));
-    const Eigen::Vector3d trainee = on + kOutside_m * (on - centre).normalized();
+    const Eigen::Vector3d trainee = on + kOutside_m * (on - centre).normalized() -
+                                    depth_m * Eigen::Vector3d::UnitZ();
     q = handle_ik(s.model.robot, q, trainee);
     wire::TelemetryFrame f = frame_of(q, ph::kPhantomGuidanceToolId,
                                       kFrameTime_ns - (kTrail - k) * kTrailPeriod_ns);
@@ -285,10 +297,26 @@ ToolState phantom_guidance_state(const std::filesystem::path& models_dir) {
     f.tool_state[ph::kGuidanceProgress_permille] = static_cast<std::int32_t>(
         std::lround(kMilli * turns * ph::kCirclePeriod_s / ph::kCircleDuration_s));
     f.tool_state[ph::kGuidanceHandicap_permille] = 1'000;
+    if (on_plane) {
+      f.tool_state[ph::kGuidancePhase] = static_cast<std::int32_t>(ph::Phase::kCollision);
+      f.tool_state[ph::kGuidancePhi_um] = micro(-depth_m);
+      f.tool_state[ph::kGuidanceLambda_mN] =
+          milli(ph::kGuidancePlaneStiffness_N_per_m * depth_m);
+      f.tool_state[ph::kGuidanceLambdaTarget_mN] = milli(
+          ph::circle_pen(radius, fx::Q<30>::from_double(turns)).press_N.to_double());
+    }
     if (k < kTrail) s.context.trail.push_back(f);
     else s.frame = f;
   }
   return s;
+}
+
+ToolState phantom_guidance_state(const std::filesystem::path& models_dir) {
+  return guidance_state(models_dir, "tool_phantom_guidance", false);
+}
+
+ToolState phantom_guidance_plane_state(const std::filesystem::path& models_dir) {
+  return guidance_state(models_dir, "tool_phantom_guidance_plane", true);
 }
 
 Scene tool_state_scene(const ToolState& state) {

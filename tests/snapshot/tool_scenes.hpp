@@ -26,6 +26,8 @@ ToolState dumbbell_state(const std::filesystem::path& models_dir);
 ToolState coupling_state(const std::filesystem::path& models_dir);
 ToolState phantom_contact_state(const std::filesystem::path& models_dir);
 ToolState phantom_guidance_state(const std::filesystem::path& models_dir);
+// Guidance mode 3: the teacher's circle on the plane of 003 §6.1, the trainee pressing into it.
+ToolState phantom_guidance_plane_state(const std::filesystem::path& models_dir);
 
 // The scene haptos-viz draws for the state at 640 × 480 with the tool's camera preset.
 Scene tool_state_scene(const ToolState& state);

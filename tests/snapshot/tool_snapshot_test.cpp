@@ -43,6 +43,7 @@ TEST(ToolSnapshot, Dumbbell) { expect_golden(dumbbell_state(kModels)); }
 TEST(ToolSnapshot, CouplingUr5ePair) { expect_golden(coupling_state(kModels)); }
 TEST(ToolSnapshot, PhantomContact) { expect_golden(phantom_contact_state(kModels)); }
 TEST(ToolSnapshot, PhantomGuidance) { expect_golden(phantom_guidance_state(kModels)); }
+TEST(ToolSnapshot, PhantomGuidancePlane) { expect_golden(phantom_guidance_plane_state(kModels)); }
 
 TEST(ToolSnapshotSensitivity, TorusClosestPointMoved) {
   // θ1 0.25 → 0.30 rad: the virtual arm and the closest point move 15 mm, the overlay's θ₁ too.
@@ -83,6 +84,14 @@ TEST(ToolSnapshotSensitivity, PhantomTeacherAhead) {
   // The teacher's point 6 mm further along its circle (its path and the error line follow).
   expect_rejected(phantom_guidance_state(kModels), "teacher 6 mm ahead", [](ToolState& s) {
     s.frame.tool_state[tools::phantom::kGuidanceTeacher_um + 1] += 6'000;
+  });
+}
+
+TEST(ToolSnapshotSensitivity, PhantomGuidancePlaneMissing) {
+  // Mode 3 drawn as mode 0 (the circle in the air): the plane, its dent and λ must be missed.
+  expect_rejected(phantom_guidance_plane_state(kModels), "plane mode 3 -> 0", [](ToolState& s) {
+    namespace ph = tools::phantom;
+    s.model.params.by_tool[ph::kPhantomGuidanceToolId][ph::kParamMode] = ph::kGuidanceModePid;
   });
 }
 

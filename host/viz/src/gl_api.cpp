@@ -32,6 +32,8 @@ Api load_api() {
   get(a.ClearDepth, "glClearDepth");
   get(a.Clear, "glClear");
   get(a.Enable, "glEnable");
+  get(a.CullFace, "glCullFace");
+  get(a.FrontFace, "glFrontFace");
   get(a.Disable, "glDisable");
   get(a.BlendFuncSeparate, "glBlendFuncSeparate");
   get(a.DepthMask, "glDepthMask");

@@ -17,6 +17,8 @@ struct Api {
   PFNGLCLEARPROC Clear = nullptr;
   PFNGLENABLEPROC Enable = nullptr;
   PFNGLDISABLEPROC Disable = nullptr;
+  PFNGLCULLFACEPROC CullFace = nullptr;
+  PFNGLFRONTFACEPROC FrontFace = nullptr;
   PFNGLBLENDFUNCSEPARATEPROC BlendFuncSeparate = nullptr;
   PFNGLDEPTHMASKPROC DepthMask = nullptr;
   PFNGLDEPTHFUNCPROC DepthFunc = nullptr;

@@ -7,7 +7,11 @@
 //     normal, the phase (a free, b collision, c deformation) in the overlay;
 //   guidance (10): the teacher's circle of 003 §6.1 (the firmware's circle_centre_m and
 //     circle_point_m, so the drawn circle is the one the tool follows), the teacher's point p_d
-//     and its path so far, the trainee's (the tip's) path, and the tracking error p_d − p;
+//     and its path so far, the trainee's (the tip's) path, and the tracking error p_d − p; in
+//     modes 3 and 4 (the circle on the plane, the calligraphy stroke: guidance_tool.hpp) also the
+//     plane φ = 0 of 003 §6.1 the teacher draws on (z = y0 − l2, y0 = 20 mm), dented by the tip's
+//     depth −φ (word 16), the normal force λ (word 13) at the tip, and for mode 4 the stroke
+//     (stroke_path.hpp's stroke_pen, its forward half) in place of the circle;
 //   free (8) and contact: the tip's trail.
 #include <Eigen/Geometry>
 
@@ -19,6 +23,7 @@
 #include "haptos/tools/phantom/constraint.hpp"
 #include "haptos/tools/phantom/contact_tool.hpp"
 #include "haptos/tools/phantom/guidance_tool.hpp"
+#include "haptos/tools/phantom/stroke_path.hpp"
 #include "haptos/viz/tessellate.hpp"
 #include "haptos/viz/tool_scene.hpp"
 #include "tool_draw.hpp"
@@ -35,6 +40,8 @@ constexpr double kDentWidth_m = 0.025;
 constexpr int kPlaneSteps = 40;
 constexpr int kSphereSteps = 48;
 constexpr int kCircleSamples = 180;
+constexpr int kStrokeSamples = 90;
+constexpr double kStrokeForwardTurns = 0.5;  // stroke_pen goes forward in the first half period
 constexpr double kTipRadius_m = 0.004;
 constexpr double kTeacherRadius_m = 0.005;
 constexpr double kPhantomArrowShaft_m = 0.0018;
@@ -63,6 +70,33 @@ Eigen::Vector3d tip_m(const RobotModel& robot, const wire::TelemetryFrame& f) {
 // How far the object gives at a distance r_m from the dent's centre.
 double dent_m(double depth_m, double r_m) {
   return depth_m * std::exp(-(r_m * r_m) / (kDentWidth_m * kDentWidth_m));
+}
+
+// The plane n·p = d (unit n) as a patch ±kObjectHalf_m about where the tip projects onto it,
+// dented there by depth_m along −n.
+SurfacePatch dented_plane(const Eigen::Vector3d& n, double d_m, const Eigen::Vector3d& p_tip_m,
+                          double depth_m) {
+  const Eigen::Vector3d o_m = p_tip_m - (n.dot(p_tip_m) - d_m) * n;
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+  const Eigen::Vector3d e1 = R.col(0), e2 = R.col(1);
+  SurfacePatch patch;
+  patch.p_m = [o_m, e1, e2, n, depth_m](double u, double v) {
+    return Eigen::Vector3d(o_m + u * e1 + v * e2 - dent_m(depth_m, std::hypot(u, v)) * n);
+  };
+  patch.u0 = patch.v0 = -kObjectHalf_m;
+  patch.u1 = patch.v1 = kObjectHalf_m;
+  patch.nu = patch.nv = kPlaneSteps;
+  return patch;
+}
+
+void add_object_mesh(Scene& scene, const SurfacePatch& patch, Bounds& focus) {
+  Shape object{MeshRef{std::make_shared<const TriangleMesh>(surface_mesh(patch))},
+               Eigen::Isometry3d::Identity(), draw::matte(kObjectColor, 0.25f), "tool:object"};
+  const Bounds b = shape_bounds(object);
+  focus.add(b.min_m);
+  focus.add(b.max_m);
+  scene.shapes.push_back(std::move(object));
 }
 
 // The contact tool's object, dented at the tip; returns the outward normal at the tip.
@@ -102,23 +136,9 @@ Eigen::Vector3d add_object(Scene& scene, const ToolParams& params, const Eigen::
       d_m = level_m;
     }
     n_tip = n;
-    const Eigen::Vector3d o_m = p_tip_m - (n.dot(p_tip_m) - d_m) * n;
-    const Eigen::Matrix3d R =
-        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
-    const Eigen::Vector3d e1 = R.col(0), e2 = R.col(1);
-    patch.p_m = [o_m, e1, e2, n, depth_m](double u, double v) {
-      return Eigen::Vector3d(o_m + u * e1 + v * e2 - dent_m(depth_m, std::hypot(u, v)) * n);
-    };
-    patch.u0 = patch.v0 = -kObjectHalf_m;
-    patch.u1 = patch.v1 = kObjectHalf_m;
-    patch.nu = patch.nv = kPlaneSteps;
+    patch = dented_plane(n, d_m, p_tip_m, depth_m);
   }
-  Shape object{MeshRef{std::make_shared<const TriangleMesh>(surface_mesh(patch))},
-               Eigen::Isometry3d::Identity(), draw::matte(kObjectColor, 0.25f), "tool:object"};
-  const Bounds b = shape_bounds(object);
-  focus.add(b.min_m);
-  focus.add(b.max_m);
-  scene.shapes.push_back(std::move(object));
+  add_object_mesh(scene, patch, focus);
   return n_tip;
 }
 
@@ -157,14 +177,32 @@ ToolSceneOut add_phantom_scene(Scene& scene, const ToolSceneInput& in) {
         in.params.value(ph::kPhantomGuidanceToolId, ph::kParamRadius_um,
                         static_cast<std::int32_t>(std::lround(ph::kCircleRadius_m / kMPerUm)));
     const auto radius = robot::QPos::from_double(radius_um * kMPerUm);
+    const std::int32_t mode =
+        in.params.value(ph::kPhantomGuidanceToolId, ph::kParamMode, ph::kGuidanceModePid);
+    const bool stroke = mode == ph::kGuidanceModeStroke;
     std::vector<Eigen::Vector3d> circle;
-    for (int s = 0; s <= kCircleSamples; ++s) {
-      circle.push_back(to_m(ph::circle_point_m(
-          radius, fx::Q<30>::from_double(static_cast<double>(s % kCircleSamples) / kCircleSamples))));
+    const int samples = stroke ? kStrokeSamples : kCircleSamples;
+    for (int s = 0; s <= samples; ++s) {
+      const double turns = static_cast<double>(s % kCircleSamples) / kCircleSamples;
+      circle.push_back(to_m(
+          stroke ? ph::stroke_pen(fx::Q<30>::from_double(kStrokeForwardTurns * s / samples)).p_m
+                 : ph::circle_point_m(radius, fx::Q<30>::from_double(turns))));
       focus.add(circle.back());
     }
     const Eigen::Vector3d centre_m = to_m(ph::circle_centre_m());
-    draw::label(scene, centre_m, "teacher's circle");
+    draw::label(scene, centre_m, stroke ? "teacher's stroke" : "teacher's circle");
+    if (mode == ph::kGuidanceModePlaneCircle || stroke) {
+      // The plane the teacher draws on: the seed plane at 003 §6.1's y0 (guidance_tool.hpp).
+      const double depth_m = std::max(0.0, -w[ph::kGuidancePhi_um] * kMPerUm);
+      // The camera keeps framing the circle (or stroke) and the tip, not the plane's 18 cm.
+      const Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
+      Bounds plane_bounds;
+      add_object_mesh(scene, dented_plane(n, ph::kCircleY0_m - ph::kL2_m, p_tip_m, depth_m),
+                      plane_bounds);
+      const double lambda_N = w[ph::kGuidanceLambda_mN] * draw::kPerMilli;
+      draw::arrow(scene, p_tip_m, kToolForce_m_per_N * lambda_N * n, kPhantomArrowShaft_m,
+                  draw::kNormalForce, "tool:normal_force");
+    }
 
     std::vector<Eigen::Vector3d> teacher_path;
     for (const wire::TelemetryFrame& f : in.trail) {

@@ -55,6 +55,9 @@ struct Renderer::Impl {
   gl::RenderTarget output_target;  // output size, with depth for drawing into it directly
   const gl::RenderTarget* drawing = nullptr;  // where this frame's scene is drawn
   gl::RenderTarget shadow_target;
+  // What the shadow map in shadow_target was drawn from (map side, light matrix, and per caster
+  // its mesh and model matrix); the map is drawn again only when this changes (shadow_key).
+  std::vector<float> shadow_drawn_from;
   Overlay overlay;
 
   explicit Impl(const RendererOptions& o)
@@ -243,6 +246,26 @@ struct Renderer::Impl {
     set_shadow_uniforms(p.shadow, frame.shadow);
   }
 
+  // Everything the shadow map's depths depend on, exactly: the map's side, the light's camera
+  // and each caster's mesh (its vertex array: a level of detail or a cached custom mesh, which
+  // the cache keeps alive at least one frame after its last use, so a name is not reused while it
+  // is in here) and model matrix.
+  std::vector<float> shadow_key(const std::vector<DrawItem>& items, const FrameSetup& frame,
+                                int shadow_px) const {
+    std::vector<float> key;
+    key.push_back(static_cast<float>(shadow_px));
+    const Eigen::Matrix4f& light = frame.shadow.light_view_proj;
+    key.insert(key.end(), light.data(), light.data() + light.size());
+    for (const DrawItem& item : items) {
+      if (item.translucent) continue;
+      const gl::GpuMesh& m = mesh_of(item, frame.eye_m, frame.px_per_m_at_1m);
+      key.push_back(static_cast<float>(m.vao));
+      key.push_back(static_cast<float>(m.index_count));
+      key.insert(key.end(), item.model.data(), item.model.data() + item.model.size());
+    }
+    return key;
+  }
+
   void draw_shadow_map(const std::vector<DrawItem>& items, const FrameSetup& frame) {
     const ShadowSetup& shadow = frame.shadow;
     gl.BindFramebuffer(GL_FRAMEBUFFER, shadow_target.fbo);
@@ -274,15 +297,29 @@ struct Renderer::Impl {
       const Material& mat = *item.material;
       gl.UniformMatrix4fv(p.model, 1, GL_FALSE, item.model.data());
       gl.UniformMatrix3fv(p.normal_matrix, 1, GL_FALSE, normal_matrix.data());
+      // A closed translucent shape (every unit mesh: box, cylinder, sphere, cone) is one blended
+      // layer, its near side, with the opacity its two sides had together, 1 − (1 − a)²: its far
+      // side seen through it was a second full layer of shading and blending. Custom meshes may
+      // be open (the torus patch, the PHANToM's object): both sides are drawn.
+      const bool cull = translucent && item.mesh != UnitMesh::kCustom;
+      const float alpha =
+          cull ? 1.0f - (1.0f - mat.color.a) * (1.0f - mat.color.a) : mat.color.a;
       const Eigen::Vector3f albedo = to_linear(mat.color);
-      gl.Uniform4f(p.color, albedo.x(), albedo.y(), albedo.z(), mat.color.a);
+      gl.Uniform4f(p.color, albedo.x(), albedo.y(), albedo.z(), alpha);
       gl.Uniform1f(p.specular, mat.specular);
       gl.Uniform1f(p.shininess, mat.shininess);
       // A mirroring transform turns counter-clockwise triangles clockwise on screen.
-      gl.Uniform1i(p.flip_facing, linear.determinant() < 0.0f ? 1 : 0);
+      const bool mirrored = linear.determinant() < 0.0f;
+      gl.Uniform1i(p.flip_facing, mirrored ? 1 : 0);
+      if (cull) {
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(GL_BACK);
+        gl.FrontFace(mirrored ? GL_CW : GL_CCW);
+      }
       const gl::GpuMesh& m = mesh_of(item, frame.eye_m, frame.px_per_m_at_1m);
       gl.BindVertexArray(m.vao);
       gl.DrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+      if (cull) gl.Disable(GL_CULL_FACE);
     }
   }
 
@@ -394,8 +431,15 @@ struct Renderer::Impl {
         shadow_map_side_px(options.shadow_map_px, drawing->width_px, drawing->height_px);
     frame.shadow = plan_shadow(frame.lights, bounds, shadow_px);
     if (frame.shadow.on) {
+      // A live view's casters are often still (the robot held, the camera moving or not): the
+      // map of the last frame is then this frame's, and its pass (a fifth of a frame) is skipped.
+      if (shadow_target.width_px != shadow_px) shadow_drawn_from.clear();
       ensure_target(shadow_target, shadow_px, shadow_px, false, true);
-      draw_shadow_map(items, frame);
+      std::vector<float> key = shadow_key(items, frame, shadow_px);
+      if (key != shadow_drawn_from) {
+        draw_shadow_map(items, frame);
+        shadow_drawn_from = std::move(key);
+      }
     }
 
     gl.BindFramebuffer(GL_FRAMEBUFFER, drawing->fbo);

@@ -255,6 +255,8 @@ void main() {
 // threshold) pass through unchanged, so the ground's grid and the shading stay as drawn. The five
 // neighbourhood lookups are texelFetch: on llvmpipe a filtered lookup costs about three
 // unfiltered ones (measured), and a branch does not skip work (every pixel pays for both sides).
+// A copy of the picture followed by a pass that discards flat pixels (so that whole flat blocks
+// skip the edge taps) was tried in session 6: no gain beyond the noise (host/viz/README.md).
 // So FXAA 1's second, wider pair of taps (its "four-tap" result, kept where its luma stays in the
 // neighbourhood's range) is left out: it smoothed long, nearly horizontal edges a little more,
 // and leaving it out took the pass's CPU time a 640 × 480 frame from about 7–8 ms to about

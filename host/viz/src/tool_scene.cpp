@@ -136,11 +136,19 @@ std::string tool_overlay_line(const ToolParams& /*params*/, const wire::Telemetr
     }
     case tools::phantom::kPhantomGuidanceToolId: {
       namespace ph = tools::phantom;
-      return format("guidance: teacher %.0f %%  |p − p_d| = %.1f mm  path %.1f mm  H = %.2f",
-                    w[ph::kGuidanceProgress_permille] * kPercentPerPermille,
-                    w[ph::kGuidanceTrackError_um] * kMmPerUm,
-                    w[ph::kGuidancePathError_um] * kMmPerUm,
-                    w[ph::kGuidanceHandicap_permille] * draw::kPerMilli);
+      const std::string line =
+          format("guidance: teacher %.0f %%  |p − p_d| = %.1f mm  path %.1f mm  H = %.2f",
+                 w[ph::kGuidanceProgress_permille] * kPercentPerPermille,
+                 w[ph::kGuidanceTrackError_um] * kMmPerUm, w[ph::kGuidancePathError_um] * kMmPerUm,
+                 w[ph::kGuidanceHandicap_permille] * draw::kPerMilli);
+      // The teacher's press λ_d is set only in the plane modes 3 and 4 (at least F_thin = 0.3 N).
+      if (w[ph::kGuidanceLambdaTarget_mN] == 0) return line;
+      static constexpr const char* kPhases[] = {"a (free)", "b (collision)", "c (deformation)"};
+      const std::int32_t phase = w[ph::kGuidancePhase];
+      return line + format("\non the plane: phase %s   φ = %.1f mm   λ = %.2f N (teacher %.2f N)",
+                           phase >= 0 && phase <= 2 ? kPhases[phase] : "?",
+                           w[ph::kGuidancePhi_um] * kMmPerUm, w[ph::kGuidanceLambda_mN] * kNPerMn,
+                           w[ph::kGuidanceLambdaTarget_mN] * kNPerMn);
     }
     default: return "";
   }

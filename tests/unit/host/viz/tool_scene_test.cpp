@@ -9,7 +9,10 @@
 #include "haptos/runtime/servo.hpp"
 #include "haptos/tools/coupling/coupling_tool.hpp"
 #include "haptos/tools/dumbbell/dumbbell_tool.hpp"
+#include "haptos/tools/phantom/circle_path.hpp"
 #include "haptos/tools/phantom/contact_tool.hpp"
+#include "haptos/tools/phantom/guidance_tool.hpp"
+#include "haptos/tools/phantom/stroke_path.hpp"
 #include "haptos/tools/shift/shift_tool.hpp"
 #include "haptos/tools/torus/torus_tool.hpp"
 #include "haptos/twins/shift/pattern_twin.hpp"
@@ -169,6 +172,50 @@ TEST(PhantomScene, ObjectDentedByTheTipsDepth) {
   for (const Eigen::Vector3f& v : mesh.mesh->positions_m) lowest = std::min(lowest, v.z());
   // The grid has a vertex at the dent's centre (an even number of steps): exactly 5 mm deep.
   EXPECT_NEAR(lowest, plane_z - 0.005, 1e-6);
+}
+
+// Guidance modes 3 and 4 draw on the plane of 003 §6.1 (z = y0 − l2): the plane dented by the
+// tip's depth −φ, λ at the tip; mode 4 the stroke (its first point the stroke's P0, in the base
+// about the circle's centre) instead of the circle. Modes 0-2 are in the air: no plane.
+TEST(PhantomScene, GuidancePlaneAndStrokeInTheirModes) {
+  namespace ph = tools::phantom;
+  TelemetrySceneModel model{load_urdf(kModels / "phantom10a.urdf"), {}};
+  wire::TelemetryFrame f = frame_on(ph::kPhantomGuidanceToolId, 3);
+  f.tool_state[ph::kGuidancePhi_um] = -1'500;
+  f.tool_state[ph::kGuidanceLambda_mN] = 1'500;
+  f.tool_state[ph::kGuidanceLambdaTarget_mN] = 1'000;
+  EXPECT_EQ(count_named(scene_of(model, f), "tool:object"), 0);
+  const double plane_z = ph::kCircleY0_m - ph::kL2_m;
+  const double centre_x = ph::circle_centre_m()[0].to_double();
+  const double centre_y = ph::circle_centre_m()[1].to_double();
+  for (const std::int32_t mode : {ph::kGuidanceModePlaneCircle, ph::kGuidanceModeStroke}) {
+    model.params.by_tool[ph::kPhantomGuidanceToolId][ph::kParamMode] = mode;
+    const Scene s = scene_of(model, f);
+    const auto& mesh = std::get<MeshRef>(named(s, "tool:object").geometry);
+    float lowest = 1e9f, highest = -1e9f;
+    for (const Eigen::Vector3f& v : mesh.mesh->positions_m) {
+      lowest = std::min(lowest, v.z());
+      highest = std::max(highest, v.z());
+    }
+    // float vertices: 1e-6 m; the dent's centre is a grid vertex, the rim is flat to exp(−52).
+    EXPECT_NEAR(highest, plane_z, 1e-6) << mode;
+    EXPECT_NEAR(lowest, plane_z - 0.0015, 1e-6) << mode;
+    EXPECT_EQ(count_named(s, "tool:normal_force"), 1) << mode;
+    const bool stroke = mode == ph::kGuidanceModeStroke;
+    bool labelled = false;
+    for (const Label& l : s.labels) labelled |= l.text == (stroke ? "teacher's stroke" : "teacher's circle");
+    EXPECT_TRUE(labelled) << mode;
+    if (stroke) {
+      bool from_p0 = false;  // the stroke polyline starts at P0 (fixed point: 1e-6 m)
+      for (const LineStrip& line : s.lines) {
+        const Eigen::Vector3d& p = line.points_world_m.front();
+        from_p0 |= std::abs(p.x() - centre_x - ph::kStrokeP_m[0][0]) < 1e-6 &&
+                   std::abs(p.y() - centre_y - ph::kStrokeP_m[0][1]) < 1e-6 &&
+                   std::abs(p.z() - plane_z) < 1e-6;
+      }
+      EXPECT_TRUE(from_p0);
+    }
+  }
 }
 
 TEST(ToolParams, DefaultsFromTheTablesEventsOfTheMainTool) {
