@@ -43,6 +43,11 @@ constexpr int kExitWait_ms = 60'000;
 // beyond it the firmware counts as hung.
 constexpr double kWallPerSimLimit = 20.0;
 constexpr int kServerGrace_ms = 500;
+// The firmware runs this many robot periods past the scenario's duration, and the run is judged
+// over [0, duration] only. How the last command meets the firmware's exit (the server may see the
+// close before or after that command, and then steps the arm without it) depends on the host's
+// scheduling; inside the judged window every step has a command, so the verdict is deterministic.
+constexpr int kTeardownPeriods = 4;
 constexpr std::uint64_t kOptoConfigPoll_ns = 100'000'000;
 constexpr int kOptoConfigPolls = 100;  // 10 s for the firmware to start and send its command
 
@@ -181,7 +186,7 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
     std::ofstream cfg(config_path);
     cfg << fw_config_text(s);
   }
-  const double fw_duration_s = s.duration_s;
+  const double fw_duration_s = s.duration_s + kTeardownPeriods * kControlPeriod_s;
   const pid_t fw = spawn_fw(
       {o.fw_path, "--board",
        "ur5e@127.0.0.1:" + std::to_string(server.port()) +
@@ -225,6 +230,8 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
   std::uint64_t last_arm_step = 0;
   bool armed_once = false;
   bool stopped = false;
+  // Half a period of slack: t is a multiple of the period, duration_s a decimal.
+  const double judged_until_s = s.duration_s + 0.5 * kControlPeriod_s;
   server.set_scenario_hook([&](Ur5eController& c) -> Delivery {
     const double t = static_cast<double>(c.steps) * kControlPeriod_s;
     for (int i = 0; i < 64; ++i) {
@@ -237,7 +244,8 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
       if (r.decode == wire::DecodeReason::kOk) {
         static_cast<void>(recording.append(c.steps * kCyclePeriod_ns, bytes.data(), r.n_B));
       }
-      if (r.decode == wire::DecodeReason::kOk && any.kind == wire::FrameKind::kTelemetry) {
+      if (r.decode == wire::DecodeReason::kOk && any.kind == wire::FrameKind::kTelemetry &&
+          t - kControlPeriod_s <= judged_until_s) {
         rec.telemetry.push_back(telemetry_row(any.telemetry, t - kControlPeriod_s));
         state = any.telemetry.safety_state;
       }
@@ -281,7 +289,11 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
         static_cast<void>(sl::udp_send(opto_socket, frame->data(), frame->size()));
       }
     }
-    rec.plant.push_back(plant_row(c, t, T));
+    if (t <= judged_until_s) {
+      rec.plant.push_back(plant_row(c, t, T));
+      rec.protective_stops = c.protective_stops;
+      rec.stop_reason = c.stop_reason;
+    }
     return send;
   });
   // The firmware's exit ends the run (the server also returns once its client has left); one
@@ -298,8 +310,6 @@ int run_ur_scenario(const UrScenario& s, const UrRunOptions& o) {
   reaper.join();
   opto_thread.join();
   rec.fw_status = fw_status.load();
-  rec.protective_stops = server.controller().protective_stops;
-  rec.stop_reason = server.controller().stop_reason;
   rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   sl::udp_close(opto_socket);
   sl::udp_close(telemetry);
